@@ -1,0 +1,1 @@
+//! Aerostat flight dynamics exported as FMI 2.0 co-simulation slaves.
