@@ -1,1 +1,3 @@
 //! Aerostat flight dynamics exported as FMI 2.0 co-simulation slaves.
+
+pub mod atmosphere;
