@@ -2,3 +2,4 @@
 
 pub mod atmosphere;
 pub mod integrator;
+pub mod wind;
