@@ -222,6 +222,43 @@ impl Dopri5 {
         }
     }
 
+    /// Writes the state that carries over between `advance` calls (step size, event guard,
+    /// counters) for an FMU state; work buffers and tolerances are not part of it.
+    pub fn save(&self, w: &mut crate::codec::Writer) {
+        w.f64(self.h);
+        match self.last_event {
+            Some((i, t)) => {
+                w.bool(true);
+                w.u64(i as u64);
+                w.f64(t);
+            }
+            None => w.bool(false),
+        }
+        w.u64(self.stats.rhs_evals);
+        w.u64(self.stats.steps);
+        w.u64(self.stats.rejected);
+    }
+
+    /// Restores what [`Self::save`] wrote. The dense output is invalidated.
+    pub fn load(&mut self, r: &mut crate::codec::Reader) -> Result<(), crate::codec::CodecError> {
+        let h = r.f64()?;
+        let last_event = if r.bool()? {
+            Some((r.u64()? as usize, r.f64()?))
+        } else {
+            None
+        };
+        let stats = Stats {
+            rhs_evals: r.u64()?,
+            steps: r.u64()?,
+            rejected: r.u64()?,
+        };
+        self.h = h;
+        self.last_event = last_event;
+        self.stats = stats;
+        self.dense.valid = false;
+        Ok(())
+    }
+
     /// Dimension of the state vector.
     pub fn dim(&self) -> usize {
         self.dim

@@ -1,0 +1,110 @@
+//! The interface between the generic FMI 2.0 layer and a model.
+//!
+//! A model never sees a raw pointer: the FMI layer validates every call, keeps the
+//! variable values, and hands the model a [`Context`] for logging and resources.
+
+use crate::codec::{CodecError, Reader, Writer};
+use crate::fmi2::Logger;
+use crate::variables::{Values, Var};
+use std::path::Path;
+
+/// Static description of a model: what `fmu-build` turns into an FMU.
+pub struct ModelInfo {
+    pub model_identifier: &'static str,
+    pub model_name: &'static str,
+    pub description: &'static str,
+    pub variables: &'static [Var],
+    pub default_experiment: DefaultExperiment,
+    /// HTML fragment for `documentation/index.html`: what the model is, its equations,
+    /// its sources. The variable table is appended by `fmu-build`.
+    pub documentation_html: &'static str,
+    /// Files to ship in the FMU's `resources/`: (path inside resources/, path in the repository).
+    pub resources: &'static [(&'static str, &'static str)],
+    /// Creates a fresh model in its start state.
+    pub create: fn() -> Box<dyn Model>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+/// What a model may use while it initializes or steps.
+pub struct Context<'a> {
+    pub logger: &'a Logger,
+    /// The unpacked FMU's `resources/` folder, when the importer gave one.
+    pub resource_dir: Option<&'a Path>,
+    /// The importer's tolerance from fmi2SetupExperiment, if it defined one.
+    pub tolerance: Option<f64>,
+}
+
+/// How a step ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepResult {
+    /// The whole communication step was simulated.
+    Completed,
+    /// The model ended its simulation at `time` inside the step (e.g. a landing with
+    /// `terminate_on_landing`): the FMI layer answers fmi2Discard with fmi2Terminated.
+    Terminated { time: f64 },
+}
+
+/// A model failure with the status the FMI layer should return.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub message: String,
+    /// true: fmi2Discard (the step could not be completed; the model state is unchanged);
+    /// false: fmi2Error.
+    pub discard: bool,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError {
+            message: message.into(),
+            discard: false,
+        }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError {
+            message: message.into(),
+            discard: true,
+        }
+    }
+}
+
+/// A co-simulation model behind the FMI layer.
+pub trait Model {
+    /// Validates the parameters as a whole (the FMI layer has already checked each value
+    /// against its range) and sets up the state at `start_time`. Called on
+    /// fmi2ExitInitializationMode (and for a Get during initialization mode). On error the
+    /// message must name the variables and values at fault.
+    fn initialize(
+        &mut self,
+        ctx: &Context,
+        values: &Values,
+        start_time: f64,
+    ) -> Result<(), ModelError>;
+
+    /// Advances from `t` to `t_end`, reading inputs from `values`. On error the model state
+    /// must be left as it was at `t`.
+    fn do_step(
+        &mut self,
+        ctx: &Context,
+        values: &Values,
+        t: f64,
+        t_end: f64,
+    ) -> Result<StepResult, ModelError>;
+
+    /// Writes the outputs (and calculated parameters) into `values`.
+    fn write_outputs(&self, values: &mut Values);
+
+    /// Serializes the model's own state (not the variable values, which the FMI layer keeps).
+    fn save(&self, w: &mut Writer);
+
+    /// Restores what `save` wrote; `values` are the restored variable values (the model
+    /// re-derives its parameters from them).
+    fn load(&mut self, r: &mut Reader, values: &Values) -> Result<(), CodecError>;
+}

@@ -1,0 +1,29 @@
+//! The registry of models in this library.
+//!
+//! One shared library holds every model; each FMU ships a copy named after its
+//! `modelIdentifier`, and `fmi2Instantiate` picks the model whose GUID the importer passes
+//! (the GUID of the FMU's modelDescription.xml). A GUID of no model here is refused.
+
+use crate::model::ModelInfo;
+
+/// Every model, in the order fmu-build packages them.
+pub fn all() -> [&'static ModelInfo; 1] {
+    [&crate::tensegrity::INFO]
+}
+
+pub fn find_by_guid(guid: &str) -> Option<&'static ModelInfo> {
+    all().into_iter().find(|m| crate::xml::guid(m) == guid)
+}
+
+pub fn find_by_identifier(id: &str) -> Option<&'static ModelInfo> {
+    all().into_iter().find(|m| m.model_identifier == id)
+}
+
+/// "id {guid}, ..." for error messages.
+pub fn guid_list() -> String {
+    all()
+        .iter()
+        .map(|m| format!("{} {}", m.model_identifier, crate::xml::guid(m)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}

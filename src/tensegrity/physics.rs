@@ -1,0 +1,149 @@
+//! Physics of the tensegrity aerostat (seed 001: Eqs. 1–20), as pure functions in SI units.
+
+/// Envelope volume and chamber pressure from the gas law (Eqs. 5–14).
+///
+/// `v_ref` is the envelope's unstressed volume: the design volume V0, reduced by tendon
+/// shortening (Eq. 14c, see [`reference_volume`]). Below it the envelope is slack and the
+/// helium is at ambient pressure (Eq. 14a); above it the envelope stretches with the
+/// volumetric stiffness `k` (Eq. 6) and the positive root of Eq. 9 gives the volume (Eq. 14b).
+/// Returns (V in m³, p in Pa).
+pub fn envelope_volume(m_he: f64, r_he: f64, t_a: f64, p_a: f64, v_ref: f64, k: f64) -> (f64, f64) {
+    let nrt = m_he * r_he * t_a;
+    let v_slack = nrt / p_a;
+    if v_slack <= v_ref {
+        return (v_slack, p_a);
+    }
+    // Eq. 11 and Eq. 10b.
+    let delta = (p_a - k) * (p_a - k) + 4.0 * k * nrt / v_ref;
+    let v = v_ref / (2.0 * k) * (k - p_a + delta.sqrt());
+    (v, nrt / v)
+}
+
+/// Unstressed envelope volume with the stiff tendons shortened by `epsilon` (Eq. 14c): the
+/// paper's finite-element runs give a volume falling linearly with uniform shortening
+/// (its Fig. 5b), V_ref = V0 − slope · ε.
+pub fn reference_volume(v0: f64, slope: f64, epsilon: f64) -> f64 {
+    v0 - slope * epsilon
+}
+
+/// Critical pressure ratio β_cr = (2/(κ+1))^(κ/(κ−1)) of a nozzle.
+pub fn critical_pressure_ratio(kappa: f64) -> f64 {
+    (2.0 / (kappa + 1.0)).powf(kappa / (kappa - 1.0))
+}
+
+/// Mass flow (kg/s) through a nozzle of area `a_v` from a tank at `p_up`, density `rho_up`
+/// into `p_down` (Eqs. 15–16): choked for β = p_down/p_up ≤ β_cr, subcritical above, none
+/// when the tank is not above the downstream pressure.
+pub fn nozzle_mass_flow(a_v: f64, kappa: f64, p_up: f64, rho_up: f64, p_down: f64) -> f64 {
+    if p_up <= p_down || p_up <= 0.0 {
+        return 0.0;
+    }
+    let beta = p_down / p_up;
+    let pr = p_up * rho_up;
+    if beta <= critical_pressure_ratio(kappa) {
+        a_v * (kappa * pr * (2.0 / (kappa + 1.0)).powf((kappa + 1.0) / (kappa - 1.0))).sqrt()
+    } else {
+        let psi = beta.powf(2.0 / kappa) - beta.powf((kappa + 1.0) / kappa);
+        a_v * (2.0 * kappa / (kappa - 1.0) * pr * psi.max(0.0)).sqrt()
+    }
+}
+
+/// Aerodynamic drag (Eq. 3), signed with the velocity: sgn(v) c_x ρ A v²/2.
+pub fn drag(v: f64, c_x: f64, rho: f64, area: f64) -> f64 {
+    0.5 * c_x * rho * area * v * v.abs()
+}
+
+/// Power (W) of isothermal compression of `mdot` kg/s of helium from `p_from` to `p_to`:
+/// ṁ R T ln(p_to/p_from); zero when no compression is needed.
+pub fn isothermal_compression_power(mdot: f64, r_he: f64, t: f64, p_from: f64, p_to: f64) -> f64 {
+    if mdot <= 0.0 || p_to <= p_from || p_from <= 0.0 {
+        return 0.0;
+    }
+    mdot * r_he * t * (p_to / p_from).ln()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atmosphere::glenn;
+
+    const R_HE: f64 = 2079.3; // seed 001, Table 1
+    const V0: f64 = 20.915;
+    const K: f64 = 14206.0;
+
+    #[test]
+    fn slack_volume_is_the_gas_law() {
+        // 2.537 kg at sea level (Glenn: 288.14 K, 101364 Pa): V = m R T / p by hand.
+        let (t, p, _) = glenn(0.0);
+        let (v, pin) = envelope_volume(2.537, R_HE, t, p, V0, K);
+        assert!((v - 2.537 * R_HE * t / p).abs() < 1e-12);
+        assert_eq!(pin, p);
+        assert!((v - 14.99).abs() < 0.01, "{v}");
+    }
+
+    #[test]
+    fn taut_volume_satisfies_both_the_gas_law_and_the_envelope_law() {
+        // At 5001 m the paper reports V_max = 24.01 m³ for 2.537 kg (seed 001, Sect. 4.2).
+        let (t, p, _) = glenn(5001.0);
+        let (v, pin) = envelope_volume(2.537, R_HE, t, p, V0, K);
+        assert!((pin * v - 2.537 * R_HE * t).abs() < 1e-6 * pin * v); // Eq. 8
+        assert!((v - (V0 + V0 * (pin - p) / K)).abs() < 1e-9); // Eq. 6
+        assert!((v - 24.01).abs() < 0.03, "{v}");
+    }
+
+    #[test]
+    fn volume_is_continuous_at_the_design_volume() {
+        let (t, p, _) = glenn(3724.0);
+        let m0 = p * V0 / (R_HE * t);
+        let (a, _) = envelope_volume(m0 * (1.0 - 1e-12), R_HE, t, p, V0, K);
+        let (b, _) = envelope_volume(m0 * (1.0 + 1e-12), R_HE, t, p, V0, K);
+        assert!((a - V0).abs() < 1e-9 && (b - V0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn critical_ratio_for_helium() {
+        // physics.md: β_cr = (2/2.66)^(1.66/0.66) ≈ 0.487.
+        assert!((critical_pressure_ratio(1.66) - 0.4877).abs() < 5e-4);
+    }
+
+    #[test]
+    fn choked_flow_from_the_full_bottle_by_hand() {
+        // 300 bar, 51 L at 288.14 K: ρ = p/(R T) = 50.07 kg/m³. Eq. 15 by hand:
+        // q = A_v sqrt(κ p ρ (2/(κ+1))^((κ+1)/(κ-1))) = 9.53e-8 · sqrt(1.66 · 3e7 · 50.07 · 0.31684)
+        let rho = 3.0e7 / (R_HE * 288.14);
+        let by_hand = 9.53e-8 * (1.66 * 3.0e7 * rho * 0.316_84_f64).sqrt();
+        let q = nozzle_mass_flow(9.53e-8, 1.66, 3.0e7, rho, 101_364.0);
+        assert!((q / by_hand - 1.0).abs() < 1e-4, "{q} vs {by_hand}");
+        assert!((q - 2.68e-3).abs() < 0.01e-3);
+    }
+
+    #[test]
+    fn subcritical_flow_is_continuous_at_the_critical_ratio_and_zero_at_equal_pressure() {
+        let kappa = 1.66;
+        let bc = critical_pressure_ratio(kappa);
+        let p_up = 2.0e5;
+        let rho = p_up / (R_HE * 288.0);
+        let a = nozzle_mass_flow(1e-7, kappa, p_up, rho, p_up * bc * (1.0 - 1e-9));
+        let b = nozzle_mass_flow(1e-7, kappa, p_up, rho, p_up * bc * (1.0 + 1e-9));
+        assert!((a - b).abs() < 1e-6 * a);
+        assert_eq!(nozzle_mass_flow(1e-7, kappa, p_up, rho, p_up), 0.0);
+        assert_eq!(nozzle_mass_flow(1e-7, kappa, p_up, rho, 2.0 * p_up), 0.0);
+    }
+
+    #[test]
+    fn drag_opposes_motion() {
+        assert_eq!(drag(2.0, 0.5, 1.2, 10.0), 12.0); // 0.5·0.5·1.2·10·4
+        assert_eq!(drag(-2.0, 0.5, 1.2, 10.0), -12.0);
+    }
+
+    #[test]
+    fn compression_power_by_hand() {
+        // 1 g/s from 60 kPa to 6 MPa at 256 K: 1e-3 · 2079.3 · 256 · ln(100) = 2451.4 W
+        let w = isothermal_compression_power(1e-3, R_HE, 256.0, 6.0e4, 6.0e6);
+        assert!((w - 2451.4).abs() < 0.1, "{w}");
+        assert_eq!(
+            isothermal_compression_power(1e-3, R_HE, 256.0, 6.0e6, 6.0e4),
+            0.0
+        );
+    }
+}
