@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TensegrityAerostat" guid="{fccffbcc-c2d4-826b-8c8e-b77ad671232c}" description="Vertical flight of a 10 m helium aerostat with a controllable tensegrity structure (Al Sayed et al., seed 001): ground inflation, ascent, volume control by helium transfer and tendon shortening" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TensegrityAerostat" guid="{5fd0480f-f29b-04d6-3d53-3af8a1dfaf77}" description="Vertical flight of a 10 m helium aerostat with a controllable tensegrity structure (Al Sayed et al., seed 001): ground inflation, ascent, volume control by helium transfer and tendon shortening" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TensegrityAerostat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -94,7 +94,7 @@
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="drag_coefficient" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Vertical drag coefficient c_x, Eq. 3 (calibrated on the 1.5 h ascent of Fig. 6)">
-      <Real unit="1" min="0.01" max="10.0" start="0.6"/>
+      <Real unit="1" min="0.01" max="10.0" start="0.7585"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="cross_section_area" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Horizontal cross-section A of the 10 m x 2 m ellipsoid, pi*5*1">

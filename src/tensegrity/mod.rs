@@ -20,7 +20,7 @@ use physics::{
 /// Default drag coefficient, calibrated so that the ascent with 2.537 kg of helium from the
 /// ground to within 1 % of its equilibrium altitude takes 1.5 h (seed 001, Fig. 6); see
 /// `tests/tensegrity_calibration.rs`, which recomputes it.
-pub const CALIBRATED_DRAG_COEFFICIENT: f64 = 0.6;
+pub const CALIBRATED_DRAG_COEFFICIENT: f64 = 0.7585;
 
 /// Volume reduction per unit uniform tendon shortening (m³) such that 34.4 % shortening
 /// gives V_s = m_t/ρ_a(h_s) = 17.527 m³ at h_s = 1978 m (seed 001, Table 2 and Sect. 4.3):
@@ -144,7 +144,7 @@ pub struct Params {
 }
 
 impl Params {
-    fn from_values(v: &Values) -> Result<Params, ModelError> {
+    pub fn from_values(v: &Values) -> Result<Params, ModelError> {
         let atmosphere = AtmosphereModel::from_index(v.integer(V::AtmosphereModelVar));
         Ok(Params {
             m_structure: v.real(V::StructuralMass),
@@ -175,6 +175,34 @@ impl Params {
     pub fn ambient(&self, h: f64) -> Ambient {
         ambient(self.atmosphere.unwrap_or(AtmosphereModel::NasaGlenn), h)
     }
+}
+
+/// Static equilibrium (buoyancy = weight, Eq. 4 at rest) for `m_he` kg of helium in the
+/// chambers, `m_tank` kg in the onboard tank and tendon shortening `eps`: returns
+/// (altitude, volume), or None if the aerostat is heavy at `h_lo` or light at `h_hi`.
+pub fn equilibrium(p: &Params, m_he: f64, m_tank: f64, eps: f64, h_lo: f64, h_hi: f64) -> Option<(f64, f64)> {
+    let net = |h: f64| {
+        let y = [h, 0.0, m_he, m_tank, 0.0, 0.0];
+        let f = Forces::new(p, &y, eps);
+        (f.buoyancy - f.weight, f.volume)
+    };
+    let (mut a, mut b) = (h_lo, h_hi);
+    if net(a).0 < 0.0 || net(b).0 > 0.0 {
+        return None;
+    }
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if net(m).0 > 0.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+        if b - a < 1e-9 {
+            break;
+        }
+    }
+    let h = 0.5 * (a + b);
+    Some((h, net(h).1))
 }
 
 /// Where the aerostat is.

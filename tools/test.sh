@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Every test of the project: formatting, lints, Rust unit and integration tests (the C ABI
+# included), the FMUs built and checked by fmpy, and the Python tests through fmpy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source tools/venv.sh
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets -- -D warnings
+cargo test --workspace --release
+cargo run --release -p fmu-build
+python -m pytest -q tests/python
