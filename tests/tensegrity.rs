@@ -124,7 +124,10 @@ fn calibrated_drag_gives_the_papers_ascent_time() {
     let default_cx = aerostat_fmu::tensegrity::CALIBRATED_DRAG_COEFFICIENT;
     let t = ascent_time(default_cx);
     println!("ascent time with c_x = {default_cx}: {t:.0} s");
-    assert!((t - target).abs() < 0.01 * target, "ascent {t} s with default c_x");
+    assert!(
+        (t - target).abs() < 0.01 * target,
+        "ascent {t} s with default c_x"
+    );
     assert!((cx - default_cx).abs() < 0.02 * cx, "recomputed {cx}");
 }
 

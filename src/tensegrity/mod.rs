@@ -180,7 +180,14 @@ impl Params {
 /// Static equilibrium (buoyancy = weight, Eq. 4 at rest) for `m_he` kg of helium in the
 /// chambers, `m_tank` kg in the onboard tank and tendon shortening `eps`: returns
 /// (altitude, volume), or None if the aerostat is heavy at `h_lo` or light at `h_hi`.
-pub fn equilibrium(p: &Params, m_he: f64, m_tank: f64, eps: f64, h_lo: f64, h_hi: f64) -> Option<(f64, f64)> {
+pub fn equilibrium(
+    p: &Params,
+    m_he: f64,
+    m_tank: f64,
+    eps: f64,
+    h_lo: f64,
+    h_hi: f64,
+) -> Option<(f64, f64)> {
     let net = |h: f64| {
         let y = [h, 0.0, m_he, m_tank, 0.0, 0.0];
         let f = Forces::new(p, &y, eps);
