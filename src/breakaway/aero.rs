@@ -1,0 +1,430 @@
+//! Cross-fin hull aerodynamics: Jones & DeLaurier's estimation method as used by Mueller
+//! et al. (AIAA 2004-5164) and compiled by Li & Nahon (J. Guidance 30(6), 2007), with
+//! Jorgensen's high-angle-of-attack cross-flow term (NASA TR R-474, 1977).
+//!
+//! **Reference point and axes.** Forces and moments are in body axes (x forward along the
+//! hull axis, y starboard, z down) about the centre of volume (CV), the body origin used
+//! throughout this model. (The paper quotes moments about the nose; the hull integrals here
+//! are taken with x_m = CV, so no transfer is needed.)
+//!
+//! **Angles for any flow direction.** Li & Nahon write the hull terms in α and β
+//! separately; here the hull is treated as a body of revolution in the *total* angle of
+//! attack α_t = atan2(√(v² + w²), u) ∈ [0, π] with the force in the cross-flow plane along
+//! e_c = (0, v, w)/√(v² + w²) (the usual missile form, which Jorgensen also uses). In the
+//! pitch plane (v = 0) it is exactly Li & Nahon's Z and M; for a cross-fin hull the small
+//! roll dependence is neglected. At zero airspeed or zero cross-flow every term is zero
+//! (`atan2(0, 0) = 0`), so nothing is NaN, broadside or reversed.
+//!
+//! Hull terms (q = ½ρV², V the airspeed, k1, k2 Lamb's factors, S_h = Vol^(2/3)):
+//! * axial: X_h = q [C_X1h u|u|/V² + C_X2 sin2α_t sin(α_t/2)], C_X1h = −C_DH0 S_h,
+//!   C_X2 = (k2 − k1) η_k I1 S_h; the u|u| form equals Li & Nahon's cos²α cos²β for u > 0
+//!   and keeps the drag opposing the flow when the hull flies tail first;
+//! * normal, along e_c: F_n = q [C_Z1 cos(α_t/2) sin2α_t + C_Z3h sin²α_t],
+//!   C_Z1 = −(k2 − k1) η_k I1 S_h;
+//! * moment, M_n = q [C_M1 cos(α_t/2) sin2α_t + C_M3h sin²α_t] about −(e_x × e_c)
+//!   (nose up for e_c = +z), C_M1 = (k2 − k1) η_k I3 S_h L;
+//! * cross-flow (C_Z3h, C_M3h): [`CrossFlowModel::Jorgensen`] (default) applies
+//!   η C_dn over the whole planform: C_Z3h = −η C_dn ∫₀^L 2r dx, C_M3h = η C_dn ∫₀^L 2r (x_m − x) dx,
+//!   so the broadside normal force is η C_dn q A_p; [`CrossFlowModel::JonesDeLaurier`]
+//!   uses C_DC over x0..L: C_Z3h = −C_DC J1 S_h, C_M3h = C_DC J2 S_h L.
+//!
+//! Fin terms are computed per fin from the fin's local air velocity ν_r + ω × r_fin at its
+//! aerodynamic centre (which gives pitch, yaw and roll damping): with u_f the axial and
+//! v_n the fin-normal component, each fin of exposed area S_i carries
+//! F = −½ρ S_i [(a η_f |u_f| + C_DCF |v_n|) v_n n̂ + C_DF0 u_f|u_f| x̂].
+//! A fin pair at rest in the pitch plane then gives Li & Nahon's
+//! C_Z2 = −½ a η_f S_f and C_Z3f = −C_DCF S_f with S_f = 2 S_i (the pair's area), and the
+//! four fins give C_X1f = −C_DF0 · 4 S_i. The |u_f| (instead of u_f) keeps fin lift
+//! opposing the normal flow when the flow comes from behind.
+//!
+//! Not modelled: hull rate damping (the fins dominate it), the fin–hull interference
+//! beyond η_f, and unsteady (wake) effects.
+
+use super::added_mass::KFactors;
+use super::hull::HullIntegrals;
+use nalgebra::Vector3;
+
+/// Which cross-flow drag model the hull uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CrossFlowModel {
+    /// Jorgensen (NASA TR R-474): η C_dn over the whole planform, valid to 90°.
+    Jorgensen,
+    /// Jones & DeLaurier: C_DC over the viscous part x0..L (fitted below ~30°).
+    JonesDeLaurier,
+}
+
+/// Aerodynamic coefficients, each with its default and source.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AeroParams {
+    /// Hull zero-lift drag coefficient on S_h = Vol^(2/3). Default 0.025 (Hoerner,
+    /// *Fluid-Dynamic Drag*, 1965, ch. 6: 0.022–0.026 for streamlined airship hulls).
+    pub c_dh0: f64,
+    /// Fin lift-curve slope (1/rad) on the fin area. Default 2.0 (Helmbold's low-aspect-
+    /// ratio formula gives 1.5–2.6 for aspect ratio 1–2).
+    pub fin_lift_slope: f64,
+    /// Hull potential-flow efficiency η_k. Default 1.0 (Jones & DeLaurier 1983).
+    pub eta_k: f64,
+    /// Fin efficiency η_f (hull interference). Default 0.4 (Jones & DeLaurier range 0.3–0.6).
+    pub eta_f: f64,
+    /// Fin zero-lift drag coefficient on each fin's exposed area. Default 0.008 (0.006–0.01,
+    /// flat-plate skin friction at Re ≈ 10⁷ with form factor).
+    pub c_df0: f64,
+    /// Hull cross-flow drag coefficient for the Jones & DeLaurier model. Default 0.32
+    /// (Jones & DeLaurier 1983, Li & Nahon 2007).
+    pub c_dc: f64,
+    /// Fin cross-flow drag coefficient. Default 1.0 (Li & Nahon 2007; a flat plate normal
+    /// to the flow is 1.17–2.0 by aspect ratio, Hoerner ch. 3).
+    pub c_dcf: f64,
+    /// Jorgensen's cross-flow efficiency η. Default 0.59 (NASA TR R-474, fig. 2, at the
+    /// fineness ratio 40/13 = 3.08).
+    pub jorgensen_eta: f64,
+    /// Cross-flow drag coefficient of a circular cylinder C_dn. Default 1.2 (subcritical;
+    /// 0.2–0.35 if the cross-flow is supercritical), Jorgensen TR R-474 fig. 3.
+    pub c_dn: f64,
+    /// Cross-flow model.
+    pub cross_flow: CrossFlowModel,
+}
+
+impl Default for AeroParams {
+    fn default() -> Self {
+        Self {
+            c_dh0: 0.025,
+            fin_lift_slope: 2.0,
+            eta_k: 1.0,
+            eta_f: 0.4,
+            c_df0: 0.008,
+            c_dc: 0.32,
+            c_dcf: 1.0,
+            jorgensen_eta: 0.59,
+            c_dn: 1.2,
+            cross_flow: CrossFlowModel::Jorgensen,
+        }
+    }
+}
+
+/// One fin: exposed area, aerodynamic centre (body axes, m, about CV) and unit normal.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fin {
+    /// Exposed area S_i (m²).
+    pub area: f64,
+    /// Aerodynamic centre in body axes relative to the CV (m).
+    pub position: Vector3<f64>,
+    /// Unit normal of the fin plane.
+    pub normal: Vector3<f64>,
+}
+
+/// The four fins of a "+" cross configuration at station `x_ac` (body x, m, about the CV).
+/// Spanwise, the aerodynamic centre is at the trapezoid's mean-aerodynamic-chord station,
+/// y = (s/3)(c_r + 2c_t)/(c_r + c_t) from the root, the root on the hull surface at radius
+/// `r_root` and the tip at `tip_height` from the axis (s = tip_height − r_root).
+pub fn cross_fins(
+    area: f64,
+    x_ac: f64,
+    r_root: f64,
+    tip_height: f64,
+    c_root: f64,
+    c_tip: f64,
+) -> [Fin; 4] {
+    let s = (tip_height - r_root).max(0.0);
+    let y_mac = if c_root + c_tip > 0.0 {
+        s / 3.0 * (c_root + 2.0 * c_tip) / (c_root + c_tip)
+    } else {
+        0.5 * s
+    };
+    let arm = r_root + y_mac;
+    let mk = |dir: Vector3<f64>, normal: Vector3<f64>| Fin {
+        area,
+        position: Vector3::new(x_ac, 0.0, 0.0) + dir * arm,
+        normal,
+    };
+    [
+        mk(Vector3::y(), Vector3::z()),
+        mk(-Vector3::y(), Vector3::z()),
+        mk(Vector3::z(), Vector3::y()),
+        mk(-Vector3::z(), Vector3::y()),
+    ]
+}
+
+/// Hull coefficients and fins, precomputed once (areas in m², moments in m³).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AeroModel {
+    /// Parameters used.
+    pub params: AeroParams,
+    /// C_X1h = −C_DH0 S_h.
+    pub c_x1h: f64,
+    /// C_X2 = (k2 − k1) η_k I1 S_h.
+    pub c_x2: f64,
+    /// C_Z1 = −(k2 − k1) η_k I1 S_h.
+    pub c_z1: f64,
+    /// C_Z3h (hull cross-flow force).
+    pub c_z3h: f64,
+    /// C_M1 = (k2 − k1) η_k I3 S_h L.
+    pub c_m1: f64,
+    /// C_M3h (hull cross-flow moment).
+    pub c_m3h: f64,
+    /// The fins.
+    pub fins: Vec<Fin>,
+}
+
+/// Aerodynamic wrench and the angles it used.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AeroWrench {
+    /// Force, body axes (N).
+    pub force: Vector3<f64>,
+    /// Moment about the CV, body axes (N·m).
+    pub moment: Vector3<f64>,
+    /// Airspeed |ν_r| (m/s).
+    pub airspeed: f64,
+    /// Angle of attack atan2(w, u) (rad), 0 at zero airspeed.
+    pub alpha: f64,
+    /// Sideslip asin(v/V) (rad), 0 at zero airspeed.
+    pub beta: f64,
+    /// Total angle of attack atan2(√(v²+w²), u) ∈ [0, π] (rad).
+    pub alpha_total: f64,
+}
+
+impl AeroModel {
+    /// Builds the coefficients from the hull integrals, Lamb's factors and the fins.
+    pub fn new(params: AeroParams, h: &HullIntegrals, k: &KFactors, fins: Vec<Fin>) -> Self {
+        let dk = k.k2 - k.k1;
+        let (c_z3h, c_m3h) = match params.cross_flow {
+            CrossFlowModel::Jorgensen => {
+                let c = params.jorgensen_eta * params.c_dn;
+                (-c * h.planform_area, c * h.planform_moment)
+            }
+            CrossFlowModel::JonesDeLaurier => (
+                -params.c_dc * h.j1 * h.s_h,
+                params.c_dc * h.j2 * h.s_h * h.length,
+            ),
+        };
+        Self {
+            params,
+            c_x1h: -params.c_dh0 * h.s_h,
+            c_x2: dk * params.eta_k * h.i1 * h.s_h,
+            c_z1: -dk * params.eta_k * h.i1 * h.s_h,
+            c_z3h,
+            c_m1: dk * params.eta_k * h.i3 * h.s_h * h.length,
+            c_m3h,
+            fins,
+        }
+    }
+
+    /// Aerodynamic wrench for air density `rho`, body velocity relative to the air
+    /// `v_rel` (body axes, m/s) and body rates `omega` (rad/s). Non-finite inputs give a
+    /// zero wrench.
+    pub fn wrench(&self, rho: f64, v_rel: &Vector3<f64>, omega: &Vector3<f64>) -> AeroWrench {
+        let zero = AeroWrench {
+            force: Vector3::zeros(),
+            moment: Vector3::zeros(),
+            airspeed: 0.0,
+            alpha: 0.0,
+            beta: 0.0,
+            alpha_total: 0.0,
+        };
+        if !(rho.is_finite()
+            && v_rel.iter().all(|x| x.is_finite())
+            && omega.iter().all(|x| x.is_finite()))
+        {
+            return zero;
+        }
+        let (u, v, w) = (v_rel.x, v_rel.y, v_rel.z);
+        let vv = v_rel.norm();
+        let vc = (v * v + w * w).sqrt();
+        let mut force = Vector3::zeros();
+        let mut moment = Vector3::zeros();
+        let alpha_total = vc.atan2(u);
+        if vv > 0.0 {
+            let q = 0.5 * rho * vv * vv;
+            let s2 = (2.0 * alpha_total).sin();
+            let sa = alpha_total.sin();
+            let ch = (0.5 * alpha_total).cos();
+            let sh = (0.5 * alpha_total).sin();
+            force.x = q * (self.c_x1h * u * u.abs() / (vv * vv) + self.c_x2 * s2 * sh);
+            if vc > 0.0 {
+                let e_c = Vector3::new(0.0, v / vc, w / vc);
+                let f_n = q * (self.c_z1 * ch * s2 + self.c_z3h * sa * sa);
+                let m_n = q * (self.c_m1 * ch * s2 + self.c_m3h * sa * sa);
+                force += e_c * f_n;
+                moment -= Vector3::x().cross(&e_c) * m_n;
+            }
+        }
+        let p = &self.params;
+        for fin in &self.fins {
+            let vl = v_rel + omega.cross(&fin.position);
+            let uf = vl.x;
+            let vn = vl.dot(&fin.normal);
+            let k = -0.5 * rho * fin.area;
+            let f = fin.normal
+                * (k * (p.fin_lift_slope * p.eta_f * uf.abs() + p.c_dcf * vn.abs()) * vn)
+                + Vector3::x() * (k * p.c_df0 * uf * uf.abs());
+            force += f;
+            moment += fin.position.cross(&f);
+        }
+        AeroWrench {
+            force,
+            moment,
+            airspeed: vv,
+            alpha: w.atan2(u),
+            beta: if vv > 0.0 {
+                (v / vv).clamp(-1.0, 1.0).asin()
+            } else {
+                0.0
+            },
+            alpha_total,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::added_mass::lamb_k_factors;
+    use super::super::hull::{hull_integrals, EllipsoidHull, HullProfile};
+    use super::*;
+
+    fn model(x0: Option<f64>, with_fins: bool) -> (AeroModel, HullIntegrals, KFactors) {
+        let hull = EllipsoidHull {
+            length: 40.0,
+            diameter: 13.0,
+        };
+        let h = hull_integrals(&hull, 3500.0, 19.78, x0);
+        let k = lamb_k_factors(20.0, 6.5);
+        let fins = if with_fins {
+            cross_fins(118.0, 19.78 - 35.5, hull.radius(35.5), 9.0, 8.0, 3.3).to_vec()
+        } else {
+            Vec::new()
+        };
+        (AeroModel::new(AeroParams::default(), &h, &k, fins), h, k)
+    }
+
+    fn at(alpha: f64, v: f64) -> Vector3<f64> {
+        Vector3::new(v * alpha.cos(), 0.0, v * alpha.sin())
+    }
+
+    #[test]
+    fn alpha_sign_flips_z_and_m_only() {
+        let (m, _, _) = model(None, true);
+        for a in [0.1, 0.5, 1.2, 2.0, 3.0] {
+            let p = m.wrench(1.1, &at(a, 10.0), &Vector3::zeros());
+            let n = m.wrench(1.1, &at(-a, 10.0), &Vector3::zeros());
+            assert!((p.force.x - n.force.x).abs() < 1e-9);
+            assert!((p.force.z + n.force.z).abs() < 1e-9 * p.force.z.abs().max(1.0));
+            assert!((p.moment.y + n.moment.y).abs() < 1e-9 * p.moment.y.abs().max(1.0));
+            assert!(p.force.y.abs() < 1e-9 && p.moment.x.abs() < 1e-9 && p.moment.z.abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn zero_airspeed_gives_zero_wrench_and_no_nan() {
+        let (m, _, _) = model(None, true);
+        let w = m.wrench(1.1, &Vector3::zeros(), &Vector3::zeros());
+        assert_eq!(w.force, Vector3::zeros());
+        assert_eq!(w.moment, Vector3::zeros());
+        assert_eq!((w.alpha, w.beta, w.alpha_total), (0.0, 0.0, 0.0));
+        // Reversed and broadside flows, and NaN input: finite.
+        for v in [
+            Vector3::new(-5.0, 0.0, 0.0),
+            Vector3::new(0.0, 3.0, 4.0),
+            Vector3::new(f64::NAN, 0.0, 0.0),
+        ] {
+            let w = m.wrench(1.1, &v, &Vector3::new(0.1, 0.2, 0.3));
+            assert!(w.force.iter().chain(w.moment.iter()).all(|x| x.is_finite()));
+        }
+        // Tail-first flow: drag still opposes the flow (u < 0 ⇒ X > 0).
+        assert!(
+            m.wrench(1.1, &Vector3::new(-5.0, 0.0, 0.0), &Vector3::zeros())
+                .force
+                .x
+                > 0.0
+        );
+    }
+
+    #[test]
+    fn axial_drag_at_zero_alpha() {
+        // X = −q (C_DH0 S_h + C_DF0 · 4 S_i), S_h = 3500^(2/3) = 230.53, S_i = 118.
+        let (m, _, _) = model(None, true);
+        let q = 0.5 * 1.1 * 100.0;
+        let expect = -q * (0.025 * 3500f64.powf(2.0 / 3.0) + 0.008 * 4.0 * 118.0);
+        let w = m.wrench(1.1, &at(0.0, 10.0), &Vector3::zeros());
+        assert!((w.force.x - expect).abs() < 1e-9 * expect.abs());
+        assert!(w.force.z.abs() < 1e-9 && w.moment.norm() < 1e-9);
+    }
+
+    #[test]
+    fn small_alpha_normal_force_slope() {
+        // dZ/dα at 0 = 2q (C_Z1 + C_Z2), C_Z1 = −(k2 − k1) I1 S_h, C_Z2 = −½ a η_f (2 S_i):
+        // hand: −q [2 (k2 − k1) I1 S_h + a η_f 2 S_i].
+        let (m, h, k) = model(None, true);
+        let q = 0.5 * 1.1 * 100.0;
+        let slope = -q * (2.0 * (k.k2 - k.k1) * h.i1 * h.s_h + 2.0 * 0.4 * 2.0 * 118.0);
+        let a = 1e-4;
+        let z = m.wrench(1.1, &at(a, 10.0), &Vector3::zeros()).force.z;
+        assert!(
+            (z / a - slope).abs() < 1e-3 * slope.abs(),
+            "{} {}",
+            z / a,
+            slope
+        );
+    }
+
+    #[test]
+    fn broadside_normal_force_is_crossflow_drag() {
+        // α = 90°: Munk terms vanish (sin 2α = 0), fin lift vanishes (u = 0):
+        // Z = −q (η C_dn A_p + C_DCF · 2 S_i), A_p = π a b = 408.4 m² for the ellipse.
+        let (m, h, _) = model(None, true);
+        assert!((h.planform_area - std::f64::consts::PI * 20.0 * 6.5).abs() < 0.05);
+        let q = 0.5 * 1.1 * 64.0;
+        let expect = -q * (0.59 * 1.2 * h.planform_area + 1.0 * 2.0 * 118.0);
+        let w = m.wrench(1.1, &Vector3::new(0.0, 0.0, 8.0), &Vector3::zeros());
+        assert!(
+            (w.force.z - expect).abs() < 1e-9 * expect.abs(),
+            "{} {}",
+            w.force.z,
+            expect
+        );
+        assert!(w.force.x.abs() < 1e-6 * expect.abs());
+    }
+
+    #[test]
+    fn full_hull_potential_term_is_munk_couple() {
+        // x0 = L, η_k = 1, no cross-flow, no fins: zero normal force and moment
+        // (k2 − k1) ρ Vol V² sinα cosα (Munk) at small α (cos(α/2) → 1), Vol the profile's.
+        let (mut m, h, k) = model(Some(40.0), false);
+        m.c_z3h = 0.0;
+        m.c_m3h = 0.0;
+        m.c_x1h = 0.0;
+        let (rho, v, a) = (1.1, 10.0, 0.01f64);
+        let w = m.wrench(rho, &at(a, v), &Vector3::zeros());
+        let munk = (k.k2 - k.k1) * rho * h.profile_volume * v * v * a.sin() * a.cos();
+        assert!(w.force.norm() < 1e-9);
+        assert!(
+            (w.moment.y - munk).abs() < 2e-5 * munk,
+            "{} {}",
+            w.moment.y,
+            munk
+        );
+    }
+
+    #[test]
+    fn yaw_is_pitch_rotated_and_fins_damp_rates() {
+        let (m, _, _) = model(None, true);
+        // Sideslip v > 0 is the pitch case rotated by 90° about x: Y = Z_pitch, N = −M_pitch.
+        let p = m.wrench(1.1, &Vector3::new(10.0, 0.0, 1.0), &Vector3::zeros());
+        let y = m.wrench(1.1, &Vector3::new(10.0, 1.0, 0.0), &Vector3::zeros());
+        assert!((y.force.y - p.force.z).abs() < 1e-9 * p.force.z.abs());
+        assert!((y.moment.z + p.moment.y).abs() < 1e-9 * p.moment.y.abs());
+        // Pitch rate q > 0 at zero α with u > 0: the aft fins (x < 0) see w = −q x > 0 and
+        // push up, a nose-down (negative) moment: damping. Roll rate: moment opposes p.
+        let d = m.wrench(
+            1.1,
+            &Vector3::new(10.0, 0.0, 0.0),
+            &Vector3::new(0.0, 0.1, 0.0),
+        );
+        assert!(d.moment.y < 0.0);
+        let r = m.wrench(
+            1.1,
+            &Vector3::new(10.0, 0.0, 0.0),
+            &Vector3::new(0.1, 0.0, 0.0),
+        );
+        assert!(r.moment.x < 0.0);
+    }
+}
