@@ -4,5 +4,6 @@
 
 pub mod added_mass;
 pub mod aero;
+pub mod gas;
 pub mod hull;
 pub mod params;
