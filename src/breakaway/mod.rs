@@ -7,3 +7,4 @@ pub mod aero;
 pub mod gas;
 pub mod hull;
 pub mod params;
+pub mod rigid_body;
