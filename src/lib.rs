@@ -2,3 +2,5 @@
 
 pub mod atmosphere;
 pub mod breakaway;
+pub mod integrator;
+pub mod wind;
