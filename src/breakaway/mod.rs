@@ -4,7 +4,9 @@
 
 pub mod added_mass;
 pub mod aero;
+pub mod dynamics;
 pub mod gas;
 pub mod hull;
 pub mod params;
 pub mod rigid_body;
+pub mod simulate;

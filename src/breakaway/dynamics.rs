@@ -1,0 +1,559 @@
+//! The breakaway ODE: 6-DOF ascent on a ballonet-held (taut) hull, then a point-mass
+//! (or 6-DOF) descent on a flaccid hull, switched at events.
+//!
+//! # State vector (length [`STATE_DIM`] = 14, the same in every phase)
+//! | index | Ascent6Dof / Descent6Dof | DescentPointMass |
+//! |---|---|---|
+//! | 0..3 | CV position north, east, down relative to the breakaway point (m) | same |
+//! | 3..7 | attitude quaternion q0..q3, body→NED | frozen (derivative 0) |
+//! | 7..10 | body velocity of the CV u, v, w (m/s, inertial, body axes) | inertial velocity north, east, down (m/s) |
+//! | 10..13 | body rates p, q, r (rad/s) | zero (derivative 0) |
+//! | 13 | helium mass (kg) | same |
+//!
+//! Altitude = `breakaway_altitude` − down. The phase ([`Phase`]) lives outside the state
+//! and changes only in [`BreakawayOde::handle_event`], which also maps the state so
+//! that position and inertial velocity are continuous.
+//!
+//! # Events ([`BreakawayOde::events`])
+//! 0. valve opening starts (t = detection_delay): kink of the ramp;
+//! 1. valve fully open (t = detection_delay + valve_opening_time): kink of the ramp;
+//! 2. apex: the inertial down-velocity changes sign from up to down (armed once the
+//!    aerostat has climbed 1 m, so the start from rest is not an apex); Ascent6Dof only;
+//!    it switches only if the static net lift is negative then (a true apex, not a
+//!    transient stop of the climb while the hull still has free lift);
+//! 3. touchdown: altitude − ground_altitude crosses zero;
+//! 4. slack hull: helium volume falls to (1 − ballonet_max_fraction)·V_hull, where the
+//!    ballonet can no longer keep the hull taut; Ascent6Dof only.
+//!
+//! Events 2 and 4 switch to the descent model (`descent_model`); event 3 to `Landed`.
+//!
+//! # Assumptions (beyond those of the modules used)
+//! * Wind is horizontal, a function of altitude, and its time and space derivatives are
+//!   neglected in the added-mass terms (M_A ν̇ instead of M_A ν̇_r; Fossen 2011 §10.3 for
+//!   the constant-current case) and no Froude–Krylov (ambient-acceleration) force.
+//! * Taut hull: buoyancy ρ_a g V_hull at the CV; the ballonet air (at hull pressure) and the
+//!   helium are carried as mass at the CG. Flaccid hull: buoyancy ρ_a g V_He, no ballonet
+//!   air (it weighs what it displaces). The switch drops the ballonet air's superpressure
+//!   excess, Δp V_b/(R_air T), a few kg.
+//! * Inertia I_CG = diag(c) · m_total · V^(2/3) (assumption 6), V the hull volume when taut,
+//!   the gas volume when flaccid; added mass of the 40 m × 13 m spheroid scaled with ρ_a and
+//!   the same volume; d(M)/dt terms neglected.
+//! * Holes sit at `hole_x_from_nose`, bottom ones on the belly (body +z), top ones on the
+//!   back (−z). Their height above the gas's lowest point is taken from the attitude, with
+//!   the hull approximated by the L × D ellipsoid (lowest point in closed form).
+//! * Point-mass descent: (m + m_a) v̇ = (m g − B) e_down − ½ ρ C_D S |v_r| v_r,
+//!   m_a = descent_added_mass_factor · ρ_a V_He.
+
+use super::added_mass::{added_mass_coriolis, added_mass_matrix, lamb_k_factors, KFactors};
+use super::aero::{cross_fins, AeroModel};
+use super::gas::{
+    flaccid_column_height, flaccid_volume, jet_thrust, orifice_mass_flow, pressure_difference,
+    taut_gas, valve_open_fraction,
+};
+use super::hull::{hull_integrals, EllipsoidHull, HullProfile};
+use super::params::{BreakawayParams, DescentModel};
+use super::rigid_body::{
+    attitude, gravity_buoyancy_wrench, quaternion_derivative, solve_acceleration, RigidBody,
+};
+use crate::atmosphere::{ambient, AtmosphereModel};
+use crate::integrator::OdeSystem;
+use nalgebra::{Matrix3, Vector3, Vector6};
+
+/// Length of the state vector.
+pub const STATE_DIM: usize = 14;
+/// Number of event functions.
+pub const NUM_EVENTS: usize = 5;
+/// Event index: valve opening starts.
+pub const EV_VALVE_START: usize = 0;
+/// Event index: valve fully open.
+pub const EV_VALVE_FULL: usize = 1;
+/// Event index: apex.
+pub const EV_APEX: usize = 2;
+/// Event index: touchdown.
+pub const EV_TOUCHDOWN: usize = 3;
+/// Event index: hull goes slack.
+pub const EV_SLACK: usize = 4;
+
+/// Quaternion-norm stabilisation gain (1/s), see [`quaternion_derivative`].
+const QUAT_GAIN: f64 = 1.0;
+
+/// Flight phase (outside the state vector).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// 6-DOF, taut ballonet-held hull.
+    Ascent6Dof,
+    /// Point mass, flaccid hull (the paper's descent model).
+    DescentPointMass,
+    /// 6-DOF, flaccid hull (option).
+    Descent6Dof,
+    /// On the ground: every derivative is zero.
+    Landed,
+}
+
+/// Quantities computed from the state (the model's outputs).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BreakawayOutputs {
+    /// Altitude of the CV (m AMSL).
+    pub altitude: f64,
+    /// North of the breakaway point (m).
+    pub north: f64,
+    /// East of the breakaway point (m).
+    pub east: f64,
+    /// Horizontal distance from the breakaway point (m).
+    pub drift: f64,
+    /// Vertical velocity, up positive (m/s).
+    pub vertical_velocity: f64,
+    /// Airspeed (m/s).
+    pub airspeed: f64,
+    /// Roll, pitch, yaw, ZYX Euler angles (rad); frozen in the point-mass phase.
+    pub roll: f64,
+    /// Pitch (rad).
+    pub pitch: f64,
+    /// Yaw (rad).
+    pub yaw: f64,
+    /// Angle of attack atan2(w_r, u_r) (rad); 0 in the point-mass phase.
+    pub angle_of_attack: f64,
+    /// Helium mass (kg).
+    pub helium_mass: f64,
+    /// Helium volume (m³).
+    pub gas_volume: f64,
+    /// Superpressure at the gas's lowest point (Pa).
+    pub superpressure: f64,
+    /// Total helium vent rate (kg/s).
+    pub vent_rate: f64,
+    /// Total valve jet thrust magnitude Σ ṁ v_jet (N).
+    pub valve_thrust: f64,
+    /// Net static lift, buoyancy − weight (N).
+    pub net_lift: f64,
+}
+
+/// The breakaway aerostat as an [`OdeSystem`].
+pub struct BreakawayOde<'a> {
+    /// Parameters.
+    pub params: BreakawayParams,
+    /// Atmosphere model.
+    pub atmosphere: AtmosphereModel,
+    /// Constant wind added to the profile: north (m/s).
+    pub wind_north: f64,
+    /// Constant wind added to the profile: east (m/s).
+    pub wind_east: f64,
+    /// Current phase.
+    pub phase: Phase,
+    wind: &'a dyn Fn(f64) -> (f64, f64),
+    k: KFactors,
+    aero: AeroModel,
+    hull: EllipsoidHull,
+    hole_radius: f64,
+}
+
+/// Everything one evaluation computes.
+struct Eval {
+    out: BreakawayOutputs,
+}
+
+impl<'a> BreakawayOde<'a> {
+    /// Builds the model; `wind(altitude)` returns (north, east) wind in m/s. Fails on
+    /// invalid parameters.
+    pub fn new(
+        params: BreakawayParams,
+        atmosphere: AtmosphereModel,
+        wind: &'a dyn Fn(f64) -> (f64, f64),
+    ) -> Result<Self, String> {
+        params.validate()?;
+        let hull = EllipsoidHull {
+            length: params.hull_length,
+            diameter: params.hull_diameter,
+        };
+        let (a, b) = (0.5 * params.hull_length, 0.5 * params.hull_diameter);
+        let k = lamb_k_factors(a, b);
+        let h = hull_integrals(&hull, params.envelope_volume, params.cv_from_nose, None);
+        let fins = cross_fins(
+            params.exposed_fin_area(),
+            params.cv_from_nose - params.fin_ac_from_nose,
+            hull.radius(params.fin_ac_from_nose),
+            params.fin_height,
+            params.fin_root_chord,
+            params.fin_tip_chord,
+        );
+        let aero = AeroModel::new(params.aero, &h, &k, fins.to_vec());
+        let hole_radius = hull.radius(params.hole_x_from_nose);
+        Ok(Self {
+            params,
+            atmosphere,
+            wind_north: 0.0,
+            wind_east: 0.0,
+            phase: Phase::Ascent6Dof,
+            wind,
+            k,
+            aero,
+            hull,
+            hole_radius,
+        })
+    }
+
+    fn altitude(&self, y: &[f64]) -> f64 {
+        self.params.breakaway_altitude - y[2]
+    }
+
+    /// Total wind (north, east) at an altitude: profile + constant inputs; non-finite
+    /// profile values are treated as calm.
+    pub fn wind_at(&self, h: f64) -> (f64, f64) {
+        let (n, e) = (self.wind)(h);
+        let f = |x: f64| if x.is_finite() { x } else { 0.0 };
+        (f(n) + self.wind_north, f(e) + self.wind_east)
+    }
+
+    /// Initial state at breakage: at rest (the tethered aerostat holds station), level
+    /// (assumption 1), nose into the wind at the breakaway altitude, helium filling
+    /// `initial_helium_fraction` of the hull at the bottom superpressure.
+    pub fn initial_state(&self) -> [f64; STATE_DIM] {
+        let p = &self.params;
+        let amb = ambient(self.atmosphere, p.breakaway_altitude);
+        let (wn, we) = self.wind_at(p.breakaway_altitude);
+        let yaw = if wn == 0.0 && we == 0.0 {
+            0.0
+        } else {
+            (-we).atan2(-wn)
+        };
+        let q = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+        let m_he =
+            p.initial_helium_fraction * (amb.pressure + p.hull_superpressure) * p.envelope_volume
+                / (p.helium_gas_constant * amb.temperature);
+        let mut y = [0.0; STATE_DIM];
+        y[3] = q.w;
+        y[4] = q.i;
+        y[5] = q.j;
+        y[6] = q.k;
+        y[13] = m_he;
+        y
+    }
+
+    /// Model outputs at (t, y).
+    pub fn outputs(&self, t: f64, y: &[f64]) -> BreakawayOutputs {
+        let mut d = [0.0; STATE_DIM];
+        self.evaluate(t, y, &mut d).out
+    }
+
+    /// Height of a body point above the hull's lowest point (m), hull ≈ the L × D
+    /// ellipsoid centred at body x = cv − L/2. With d the world down direction in body
+    /// axes, the lowest surface point lies d·c + √(a² d_x² + b² (d_y² + d_z²)) down.
+    fn height_above_lowest(&self, att: &nalgebra::UnitQuaternion<f64>, r: &Vector3<f64>) -> f64 {
+        let d = att.inverse_transform_vector(&Vector3::z());
+        let a = 0.5 * self.hull.length;
+        let b = 0.5 * self.hull.diameter;
+        let c = Vector3::new(self.params.cv_from_nose - a, 0.0, 0.0);
+        let lowest = d.dot(&c) + (a * a * d.x * d.x + b * b * (d.y * d.y + d.z * d.z)).sqrt();
+        lowest - d.dot(r)
+    }
+
+    fn evaluate(&self, t: f64, y: &[f64], dydt: &mut [f64]) -> Eval {
+        dydt.iter_mut().for_each(|x| *x = 0.0);
+        let p = &self.params;
+        let h = self.altitude(y);
+        let amb = ambient(self.atmosphere, h);
+        let (rho, g) = (amb.density, amb.gravity);
+        let m_he = y[13].max(0.0);
+        let m_s = p.structural_mass();
+        let (wn, we) = self.wind_at(h);
+        let w_ned = Vector3::new(wn, we, 0.0);
+        let att = attitude(&y[3..7]);
+        let (roll, pitch, yaw) = att.euler_angles();
+        let open = valve_open_fraction(t, p.detection_delay, p.valve_opening_time);
+        let area = p.hole_area() * open;
+        let cd = p.hole_discharge_coefficient;
+        let mut out = BreakawayOutputs {
+            altitude: h,
+            north: y[0],
+            east: y[1],
+            drift: y[0].hypot(y[1]),
+            roll,
+            pitch,
+            yaw,
+            helium_mass: m_he,
+            ..Default::default()
+        };
+        match self.phase {
+            Phase::Landed => {
+                out.gas_volume = flaccid_volume(
+                    m_he,
+                    amb.pressure,
+                    amb.temperature,
+                    p.envelope_volume,
+                    p.helium_gas_constant,
+                );
+            }
+            Phase::DescentPointMass => {
+                let v_he = flaccid_volume(
+                    m_he,
+                    amb.pressure,
+                    amb.temperature,
+                    p.envelope_volume,
+                    p.helium_gas_constant,
+                );
+                let rho_he = if v_he > 0.0 { m_he / v_he } else { 0.0 };
+                let head = flaccid_column_height(v_he, p.envelope_volume, p.hull_diameter);
+                let dp_top = pressure_difference(0.0, rho, rho_he, g, head);
+                let mdot_1 = orifice_mass_flow(cd, area, rho_he, dp_top);
+                let mdot = mdot_1 * p.holes_top as f64;
+                let v = Vector3::new(y[7], y[8], y[9]);
+                let vr = v - w_ned;
+                let m = m_s + m_he;
+                let m_a = p.descent_added_mass_factor * rho * v_he;
+                let buoy = rho * g * v_he;
+                let drag = -vr * (0.5 * rho * p.descent_drag_area * vr.norm());
+                let mut f = drag + Vector3::z() * (m * g - buoy);
+                let thrust = jet_thrust(mdot_1, rho_he, dp_top) * p.holes_top as f64;
+                if p.include_jet_thrust {
+                    // Top holes vent upward, pushing the hull down.
+                    f.z += thrust;
+                }
+                let acc = f / (m + m_a);
+                dydt[0] = v.x;
+                dydt[1] = v.y;
+                dydt[2] = v.z;
+                dydt[7] = acc.x;
+                dydt[8] = acc.y;
+                dydt[9] = acc.z;
+                dydt[13] = -mdot;
+                out.vertical_velocity = -v.z;
+                out.airspeed = vr.norm();
+                out.gas_volume = v_he;
+                out.superpressure = 0.0;
+                out.vent_rate = mdot;
+                out.valve_thrust = thrust;
+                out.net_lift = buoy - m * g;
+            }
+            Phase::Ascent6Dof | Phase::Descent6Dof => {
+                let taut = self.phase == Phase::Ascent6Dof;
+                let (v_he, rho_he, dp_b, m_bal, buoy, vol_eff) = if taut {
+                    let gs = taut_gas(
+                        m_he,
+                        amb.pressure,
+                        amb.temperature,
+                        p.envelope_volume,
+                        p.hull_superpressure,
+                        p.helium_gas_constant,
+                    );
+                    let v = p.envelope_volume;
+                    (
+                        gs.helium_volume,
+                        gs.helium_density,
+                        gs.superpressure_bottom,
+                        gs.ballonet_mass,
+                        rho * g * v,
+                        v,
+                    )
+                } else {
+                    let v = flaccid_volume(
+                        m_he,
+                        amb.pressure,
+                        amb.temperature,
+                        p.envelope_volume,
+                        p.helium_gas_constant,
+                    );
+                    (
+                        v,
+                        if v > 0.0 { m_he / v } else { 0.0 },
+                        0.0,
+                        0.0,
+                        rho * g * v,
+                        v,
+                    )
+                };
+                let mass = m_s + m_he + m_bal;
+                // Venting and jet thrust.
+                let mut mdot = 0.0;
+                let mut thrust_sum = 0.0;
+                let mut tau_jet = Vector6::zeros();
+                let r = self.hole_radius;
+                let xh = p.cv_from_nose - p.hole_x_from_nose;
+                let holes: [(u32, f64); 2] = [(p.holes_bottom, 1.0), (p.holes_top, -1.0)];
+                for (n, side) in holes {
+                    if n == 0 {
+                        continue;
+                    }
+                    let pos = Vector3::new(xh, 0.0, side * r);
+                    let dp = if taut {
+                        pressure_difference(
+                            dp_b,
+                            rho,
+                            rho_he,
+                            g,
+                            self.height_above_lowest(&att, &pos),
+                        )
+                    } else if side > 0.0 {
+                        0.0 // flaccid hull: bottom holes do not vent (assumption 4)
+                    } else {
+                        pressure_difference(
+                            0.0,
+                            rho,
+                            rho_he,
+                            g,
+                            flaccid_column_height(v_he, p.envelope_volume, p.hull_diameter),
+                        )
+                    };
+                    let m1 = orifice_mass_flow(cd, area, rho_he, dp);
+                    let t1 = jet_thrust(m1, rho_he, dp);
+                    mdot += m1 * n as f64;
+                    thrust_sum += t1 * n as f64;
+                    // The jet leaves along the outward normal (side·z); the hull is pushed the other way.
+                    let f = Vector3::new(0.0, 0.0, -side * t1 * n as f64);
+                    let mom = pos.cross(&f);
+                    tau_jet += Vector6::new(f.x, f.y, f.z, mom.x, mom.y, mom.z);
+                }
+                // Rigid body and added mass.
+                let rg = {
+                    let c = p.cg_body();
+                    Vector3::new(c[0], c[1], c[2])
+                };
+                let s = vol_eff.powf(2.0 / 3.0) * mass;
+                let c = p.inertia_coefficients;
+                let rb = RigidBody {
+                    mass,
+                    r_g: rg,
+                    inertia_cg: Matrix3::from_diagonal(&Vector3::new(c[0] * s, c[1] * s, c[2] * s)),
+                };
+                let (a, b) = (0.5 * p.hull_length, 0.5 * p.hull_diameter);
+                let ma = added_mass_matrix(&self.k, rho, vol_eff, a, b);
+                let nu = Vector6::new(y[7], y[8], y[9], y[10], y[11], y[12]);
+                let v_body = Vector3::new(y[7], y[8], y[9]);
+                let omega = Vector3::new(y[10], y[11], y[12]);
+                let wind_b = att.inverse_transform_vector(&w_ned);
+                let vr = v_body - wind_b;
+                let nu_r = Vector6::new(vr.x, vr.y, vr.z, omega.x, omega.y, omega.z);
+                let aw = self.aero.wrench(rho, &vr, &omega);
+                let mut tau = gravity_buoyancy_wrench(&att, mass * g, buoy, &rg)
+                    + Vector6::new(
+                        aw.force.x,
+                        aw.force.y,
+                        aw.force.z,
+                        aw.moment.x,
+                        aw.moment.y,
+                        aw.moment.z,
+                    );
+                if p.include_jet_thrust {
+                    tau += tau_jet;
+                }
+                let rhs = tau - rb.coriolis(&nu) * nu - added_mass_coriolis(&ma, &nu_r) * nu_r;
+                let acc = solve_acceleration(&(rb.mass_matrix() + ma), &rhs)
+                    .unwrap_or_else(Vector6::zeros);
+                let v_ned = att.transform_vector(&v_body);
+                let dq = quaternion_derivative(&y[3..7], &omega, QUAT_GAIN);
+                dydt[0] = v_ned.x;
+                dydt[1] = v_ned.y;
+                dydt[2] = v_ned.z;
+                dydt[3..7].copy_from_slice(&dq);
+                for i in 0..6 {
+                    dydt[7 + i] = acc[i];
+                }
+                dydt[13] = -mdot;
+                out.vertical_velocity = -v_ned.z;
+                out.airspeed = aw.airspeed;
+                out.angle_of_attack = aw.alpha;
+                out.gas_volume = v_he;
+                out.superpressure = dp_b;
+                out.vent_rate = mdot;
+                out.valve_thrust = thrust_sum;
+                out.net_lift = buoy - mass * g;
+            }
+        }
+        if m_he <= 0.0 {
+            dydt[13] = dydt[13].max(0.0);
+        }
+        Eval { out }
+    }
+
+    /// Applies the consequences of event `index` located at (t, y): switches the phase
+    /// and maps the state. Returns true if the phase changed.
+    pub fn handle_event(&mut self, index: usize, t: f64, y: &mut [f64]) -> bool {
+        let out = self.outputs(t, y);
+        match (index, self.phase) {
+            // A real apex only: falling *and* heavier than air. A momentary stop of the climb
+            // during the pitch oscillations right after breakage, with the hull still
+            // buoyant, is not one (the paper switches "once most of the gas has escaped").
+            (EV_APEX, Phase::Ascent6Dof) if out.vertical_velocity <= 0.0 && out.net_lift < 0.0 => {
+                self.start_descent(y)
+            }
+            (EV_SLACK, Phase::Ascent6Dof) => self.start_descent(y),
+            (EV_TOUCHDOWN, Phase::Ascent6Dof | Phase::DescentPointMass | Phase::Descent6Dof)
+                if out.altitude <= self.params.ground_altitude + 1e-6 =>
+            {
+                self.phase = Phase::Landed;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    fn start_descent(&mut self, y: &mut [f64]) -> bool {
+        match self.params.descent_model {
+            DescentModel::PointMass => {
+                let att = attitude(&y[3..7]);
+                let v = att.transform_vector(&Vector3::new(y[7], y[8], y[9]));
+                y[7] = v.x;
+                y[8] = v.y;
+                y[9] = v.z;
+                y[10] = 0.0;
+                y[11] = 0.0;
+                y[12] = 0.0;
+                self.phase = Phase::DescentPointMass;
+            }
+            DescentModel::SixDof => self.phase = Phase::Descent6Dof,
+        }
+        true
+    }
+
+    /// Vertical velocity (up positive) from the state, whatever the phase.
+    fn vertical_velocity(&self, y: &[f64]) -> f64 {
+        match self.phase {
+            Phase::DescentPointMass => -y[9],
+            Phase::Landed => 0.0,
+            _ => {
+                -attitude(&y[3..7])
+                    .transform_vector(&Vector3::new(y[7], y[8], y[9]))
+                    .z
+            }
+        }
+    }
+}
+
+impl OdeSystem for BreakawayOde<'_> {
+    fn rhs(&mut self, t: f64, y: &[f64], dydt: &mut [f64]) {
+        self.evaluate(t, y, dydt);
+    }
+
+    fn num_events(&self) -> usize {
+        NUM_EVENTS
+    }
+
+    fn events(&mut self, t: f64, y: &[f64], g: &mut [f64]) {
+        let p = &self.params;
+        g[EV_VALVE_START] = t - p.detection_delay;
+        g[EV_VALVE_FULL] = t - (p.detection_delay + p.valve_opening_time);
+        let ascent = self.phase == Phase::Ascent6Dof;
+        g[EV_APEX] = if ascent && -y[2] > 1.0 {
+            -self.vertical_velocity(y)
+        } else {
+            -1.0
+        };
+        g[EV_TOUCHDOWN] = if self.phase == Phase::Landed {
+            1.0
+        } else {
+            self.altitude(y) - p.ground_altitude
+        };
+        g[EV_SLACK] = if ascent {
+            let amb = ambient(self.atmosphere, self.altitude(y));
+            let gs = taut_gas(
+                y[13],
+                amb.pressure,
+                amb.temperature,
+                p.envelope_volume,
+                p.hull_superpressure,
+                p.helium_gas_constant,
+            );
+            gs.helium_volume - (1.0 - p.ballonet_max_fraction) * p.envelope_volume
+        } else {
+            1.0
+        };
+    }
+}
