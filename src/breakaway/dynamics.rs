@@ -557,3 +557,120 @@ impl OdeSystem for BreakawayOde<'_> {
         };
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrator::Dopri5;
+
+    fn calm(_h: f64) -> (f64, f64) {
+        (0.0, 0.0)
+    }
+
+    #[test]
+    fn free_lift_at_breakage_matches_hand_calculation() {
+        // USSA-76 at 1000 m: ρ = 1.1117, T = 281.65 K, p = 89 875 Pa, g = 9.8036.
+        // Helium filling 3500 m³ at p + 300 Pa: 90 175·3500/(2077.1·281.65) = 539.5 kg.
+        // Free lift = (ρ V − m_s − m_He) g = (3891.0 − 1750 − 539.5)·9.8036 ≈ 15 700 N (1601 kgf,
+        // physics.md's "≈ 1600 kgf").
+        let ode = BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, &calm)
+            .unwrap();
+        let y = ode.initial_state();
+        assert!((y[13] - 539.5).abs() < 0.2, "{}", y[13]);
+        let o = ode.outputs(0.0, &y);
+        assert!((o.net_lift - 15_700.0).abs() < 30.0, "{}", o.net_lift);
+        assert!((o.superpressure - 300.0).abs() < 1e-9);
+        // Valves closed before the detection delay: no venting, at rest: no motion.
+        let mut d = [0.0; STATE_DIM];
+        let mut ode = ode;
+        ode.rhs(0.0, &y, &mut d);
+        assert_eq!(d[13], 0.0);
+        assert!(d[0..3].iter().all(|x| x.abs() < 1e-12));
+        // It accelerates upwards (NED down-velocity derivative < 0 in body = NED at level).
+        assert!(d[9] < 0.0);
+    }
+
+    #[test]
+    fn valve_time_events_are_located() {
+        let mut ode =
+            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, &calm)
+                .unwrap();
+        let mut y = ode.initial_state();
+        let mut t = 0.0;
+        let mut integ = Dopri5::new(STATE_DIM, 1e-7, 1e-6);
+        let r = integ.advance(&mut ode, &mut t, &mut y, 100.0).unwrap();
+        assert_eq!(
+            r,
+            crate::integrator::Outcome::Event {
+                index: EV_VALVE_START
+            }
+        );
+        assert!((t - 10.0).abs() < 1e-6, "{t}");
+        // The climb may stall momentarily during the first pitch oscillation (an apex
+        // crossing with the hull still buoyant): that must not switch the phase.
+        loop {
+            match integ.advance(&mut ode, &mut t, &mut y, 100.0).unwrap() {
+                crate::integrator::Outcome::Event {
+                    index: EV_VALVE_FULL,
+                } => break,
+                crate::integrator::Outcome::Event { index } => {
+                    assert!(!ode.handle_event(index, t, &mut y), "event {index} at {t}");
+                }
+                r => panic!("{r:?}"),
+            }
+        }
+        assert!((t - 15.0).abs() < 1e-6, "{t}");
+        assert_eq!(ode.phase, Phase::Ascent6Dof);
+    }
+
+    #[test]
+    fn descent_switch_keeps_position_and_velocity() {
+        let mut ode =
+            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, &calm)
+                .unwrap();
+        let mut y = ode.initial_state();
+        let q = nalgebra::UnitQuaternion::from_euler_angles(0.1, 1.2, -0.4);
+        y[0..3].copy_from_slice(&[100.0, -50.0, -3000.0]);
+        y[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        y[7..13].copy_from_slice(&[3.0, -1.0, 0.5, 0.01, 0.02, -0.03]);
+        let before = ode.outputs(50.0, &y);
+        let v_ned = q.transform_vector(&Vector3::new(3.0, -1.0, 0.5));
+        assert!(ode.start_descent(&mut y));
+        assert_eq!(ode.phase, Phase::DescentPointMass);
+        let after = ode.outputs(50.0, &y);
+        assert_eq!(
+            (after.altitude, after.north, after.east),
+            (before.altitude, before.north, before.east)
+        );
+        assert!((after.vertical_velocity - before.vertical_velocity).abs() < 1e-12);
+        assert!((Vector3::new(y[7], y[8], y[9]) - v_ned).norm() < 1e-12);
+    }
+
+    #[test]
+    fn point_mass_descent_reaches_hand_terminal_velocity() {
+        // No helium, no holes, calm: m g = ½ ρ C_D S v² ⇒ v = √(2 m g/(ρ C_D S)).
+        // At ~500 m (USSA ρ = 1.1673, g = 9.8051): √(2·1750·9.8051/(1.1673·1000)) = 5.422 m/s.
+        let p = BreakawayParams {
+            holes_top: 0,
+            ..BreakawayParams::default()
+        };
+        let mut ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, &calm).unwrap();
+        ode.phase = Phase::DescentPointMass;
+        let mut y = [0.0; STATE_DIM];
+        y[3] = 1.0;
+        y[2] = 1000.0 - 600.0; // 600 m altitude
+        let mut t = 100.0;
+        let mut integ = Dopri5::new(STATE_DIM, 1e-9, 1e-9);
+        integ.advance(&mut ode, &mut t, &mut y, 118.0).unwrap(); // ≈ 100 m down
+        let o = ode.outputs(t, &y);
+        let amb = ambient(AtmosphereModel::Ussa1976, o.altitude);
+        let v = (2.0 * 1750.0 * amb.gravity / (amb.density * 1000.0)).sqrt();
+        assert!((o.altitude - 500.0).abs() < 20.0, "{}", o.altitude);
+        assert!(
+            (-o.vertical_velocity - v).abs() < 0.005 * v,
+            "{} {v}",
+            o.vertical_velocity
+        );
+        assert!((v - 5.422).abs() < 0.03, "{v}");
+    }
+}
