@@ -573,8 +573,11 @@ mod tests {
         // Helium filling 3500 m³ at p + 300 Pa: 90 175·3500/(2077.1·281.65) = 539.5 kg.
         // Free lift = (ρ V − m_s − m_He) g = (3891.0 − 1750 − 539.5)·9.8036 ≈ 15 700 N (1601 kgf,
         // physics.md's "≈ 1600 kgf").
-        let ode = BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, &calm)
-            .unwrap();
+        let p = BreakawayParams {
+            hull_superpressure: 300.0,
+            ..BreakawayParams::default()
+        };
+        let ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, &calm).unwrap();
         let y = ode.initial_state();
         assert!((y[13] - 539.5).abs() < 0.2, "{}", y[13]);
         let o = ode.outputs(0.0, &y);
@@ -652,6 +655,7 @@ mod tests {
         // At ~500 m (USSA ρ = 1.1673, g = 9.8051): √(2·1750·9.8051/(1.1673·1000)) = 5.422 m/s.
         let p = BreakawayParams {
             holes_top: 0,
+            descent_drag_area: 1000.0,
             ..BreakawayParams::default()
         };
         let mut ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, &calm).unwrap();

@@ -95,7 +95,9 @@ pub struct BreakawayParams {
     pub holes_bottom: u32,
     /// Number of holes on the hull top.
     pub holes_top: u32,
-    /// Hole (valve) diameter (m); not given by the paper, calibrated.
+    /// Hole (valve) diameter (m); not given by the paper. Default 0.265 m, calibrated
+    /// (`examples/breakaway_calibration.rs grid`) jointly with `hull_superpressure` on the
+    /// maximum altitudes of Table 3's configurations 1 and 2 (5664 m, 4194 m).
     pub hole_diameter: f64,
     /// Station of all holes from the nose (m); the paper's figures put them near mid-hull,
     /// default: the centre of volume.
@@ -107,14 +109,19 @@ pub struct BreakawayParams {
     pub detection_delay: f64,
     /// Time for a valve to open fully (s), assumption 5.
     pub valve_opening_time: f64,
-    /// Minimum superpressure the ballonet keeps at the hull's lowest point (Pa); calibrated.
+    /// Minimum superpressure the ballonet keeps at the hull's lowest point (Pa). Default
+    /// 10 Pa, calibrated with `hole_diameter` (see there): the contrast between
+    /// configurations 1 and 2 needs a small bottom superpressure, so that venting is driven
+    /// mostly by the helium's hydrostatic head.
     pub hull_superpressure: f64,
     /// Largest fraction of the hull the ballonet can fill; below the helium volume
     /// (1 − this)·V the hull goes slack. 1 = the ballonet can always keep the hull taut.
     pub ballonet_max_fraction: f64,
     /// Descent model after the apex.
     pub descent_model: DescentModel,
-    /// Point-mass descent drag area C_D·S (m²) of the flaccid, parachute-like hull; calibrated.
+    /// Point-mass descent drag area C_D·S (m²) of the flaccid, parachute-like hull. Default
+    /// 105 m², calibrated on configuration 1's terminal velocity (4.9 m/s) after the two
+    /// hole parameters (C_D ≈ 0.27 on the 396 m² lateral area).
     pub descent_drag_area: f64,
     /// Point-mass descent added mass as a fraction of the displaced air of the gas volume
     /// (0.5 = sphere, Lamb §92; 0 switches it off).
@@ -162,15 +169,15 @@ impl Default for BreakawayParams {
             ground_altitude: 0.0,
             holes_bottom: 5,
             holes_top: 0,
-            hole_diameter: 0.25,
+            hole_diameter: 0.265,
             hole_x_from_nose: 19.78,
             hole_discharge_coefficient: 0.6,
             detection_delay: 10.0,
             valve_opening_time: 5.0,
-            hull_superpressure: 300.0,
+            hull_superpressure: 10.0,
             ballonet_max_fraction: 1.0,
             descent_model: DescentModel::PointMass,
-            descent_drag_area: 1000.0,
+            descent_drag_area: 105.0,
             descent_added_mass_factor: 0.5,
             inertia_coefficients: [0.0733, 0.3837, 0.3837],
             include_jet_thrust: false,
@@ -264,7 +271,11 @@ mod tests {
         // Exposed fin: 130 − 12 = 118 m².
         assert_eq!(p.exposed_fin_area(), 118.0);
         // Hole of 0.25 m: π/4 · 0.0625 = 0.049087 m².
-        assert!((p.hole_area() - 0.049_087_4).abs() < 1e-6);
+        let h = BreakawayParams {
+            hole_diameter: 0.25,
+            ..p.clone()
+        };
+        assert!((h.hole_area() - 0.049_087_4).abs() < 1e-6);
         // No tether fragment by default (assumption 2); 100 m would add 40 kg.
         assert_eq!(p.structural_mass(), 1750.0);
         let q = BreakawayParams {

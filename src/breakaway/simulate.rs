@@ -150,3 +150,39 @@ pub fn simulate_flight_with(
     }
     Ok(s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_calibration_configurations_land_with_plausible_numbers() {
+        // Smoke test of the whole chain; the reference numbers are the paper's Table 3
+        // (config 1: 5664 m, 1497 s, 4.9 m/s; config 2: 4194 m, 911 s, 6.1 m/s). The model is
+        // calibrated on the two maximum altitudes and config 1's terminal velocity, so those
+        // must be close; the rest is only checked for plausibility (see the final report).
+        // Calibrated with the HWM-93 Mumbai winter profile shipped in resources/.
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/resources/wind/mumbai_winter.csv"
+        );
+        let profile = crate::wind::WindProfile::from_file(std::path::Path::new(path)).unwrap();
+        let calm = move |h: f64| profile.at(h);
+        let c1 = simulate_flight(&BreakawayParams::default(), &calm).unwrap();
+        let c2 = simulate_flight(
+            &BreakawayParams {
+                holes_top: 1,
+                ..BreakawayParams::default()
+            },
+            &calm,
+        )
+        .unwrap();
+        assert!(c1.landed && c2.landed);
+        assert!((c1.max_altitude - 5664.0).abs() < 0.05 * 5664.0, "{c1:?}");
+        assert!((c2.max_altitude - 4194.0).abs() < 0.05 * 4194.0, "{c2:?}");
+        assert!((c1.impact_velocity - 4.9).abs() < 0.5, "{c1:?}");
+        assert!(c2.landing_time < c1.landing_time && c2.max_altitude < c1.max_altitude);
+        assert!(c1.drift.is_finite() && c2.drift.is_finite());
+        assert!(c1.apex_time > 0.0 && c1.apex_time < c1.landing_time);
+    }
+}
