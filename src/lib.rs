@@ -4,6 +4,7 @@
 //! written once and driven by each model's variable table ([`variables`]).
 
 pub mod atmosphere;
+pub mod breakaway;
 pub mod codec;
 pub mod fmi2;
 pub mod integrator;
