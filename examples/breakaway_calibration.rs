@@ -20,7 +20,7 @@ const PAPER: [(u32, u32, f64, f64, f64, f64); 2] = [
 
 fn run(
     p: &BreakawayParams,
-    wind: &dyn Fn(f64) -> (f64, f64),
+    wind: &WindProfile,
     trace: bool,
 ) -> Result<FlightSummary, String> {
     let mut k = 0usize;
@@ -63,7 +63,7 @@ fn main() {
         .unwrap_or_else(|| "mumbai_winter".into());
     let path = format!("{}/resources/wind/{season}.csv", env!("CARGO_MANIFEST_DIR"));
     let profile = WindProfile::from_file(std::path::Path::new(&path)).expect("wind profile");
-    let wind = move |h: f64| profile.at(h);
+    let wind = profile;
     let mut base = BreakawayParams::default();
     if grid {
         let mut best = (f64::INFINITY, 0.0, 0.0);

@@ -57,6 +57,7 @@ use super::rigid_body::{
 };
 use crate::atmosphere::{ambient, AtmosphereModel};
 use crate::integrator::OdeSystem;
+use crate::wind::WindProfile;
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// Length of the state vector.
@@ -128,7 +129,7 @@ pub struct BreakawayOutputs {
 }
 
 /// The breakaway aerostat as an [`OdeSystem`].
-pub struct BreakawayOde<'a> {
+pub struct BreakawayOde {
     /// Parameters.
     pub params: BreakawayParams,
     /// Atmosphere model.
@@ -139,7 +140,7 @@ pub struct BreakawayOde<'a> {
     pub wind_east: f64,
     /// Current phase.
     pub phase: Phase,
-    wind: &'a dyn Fn(f64) -> (f64, f64),
+    wind: WindProfile,
     k: KFactors,
     aero: AeroModel,
     hull: EllipsoidHull,
@@ -151,13 +152,13 @@ struct Eval {
     out: BreakawayOutputs,
 }
 
-impl<'a> BreakawayOde<'a> {
+impl BreakawayOde {
     /// Builds the model; `wind(altitude)` returns (north, east) wind in m/s. Fails on
     /// invalid parameters.
     pub fn new(
         params: BreakawayParams,
         atmosphere: AtmosphereModel,
-        wind: &'a dyn Fn(f64) -> (f64, f64),
+        wind: WindProfile,
     ) -> Result<Self, String> {
         params.validate()?;
         let hull = EllipsoidHull {
@@ -198,7 +199,7 @@ impl<'a> BreakawayOde<'a> {
     /// Total wind (north, east) at an altitude: profile + constant inputs; non-finite
     /// profile values are treated as calm.
     pub fn wind_at(&self, h: f64) -> (f64, f64) {
-        let (n, e) = (self.wind)(h);
+        let (n, e) = self.wind.at(h);
         let f = |x: f64| if x.is_finite() { x } else { 0.0 };
         (f(n) + self.wind_north, f(e) + self.wind_east)
     }
@@ -517,7 +518,7 @@ impl<'a> BreakawayOde<'a> {
     }
 }
 
-impl OdeSystem for BreakawayOde<'_> {
+impl OdeSystem for BreakawayOde {
     fn rhs(&mut self, t: f64, y: &[f64], dydt: &mut [f64]) {
         self.evaluate(t, y, dydt);
     }
@@ -563,9 +564,6 @@ mod tests {
     use super::*;
     use crate::integrator::Dopri5;
 
-    fn calm(_h: f64) -> (f64, f64) {
-        (0.0, 0.0)
-    }
 
     #[test]
     fn free_lift_at_breakage_matches_hand_calculation() {
@@ -577,7 +575,7 @@ mod tests {
             hull_superpressure: 300.0,
             ..BreakawayParams::default()
         };
-        let ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, &calm).unwrap();
+        let ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, WindProfile::calm()).unwrap();
         let y = ode.initial_state();
         assert!((y[13] - 539.5).abs() < 0.2, "{}", y[13]);
         let o = ode.outputs(0.0, &y);
@@ -596,7 +594,7 @@ mod tests {
     #[test]
     fn valve_time_events_are_located() {
         let mut ode =
-            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, &calm)
+            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, WindProfile::calm())
                 .unwrap();
         let mut y = ode.initial_state();
         let mut t = 0.0;
@@ -629,7 +627,7 @@ mod tests {
     #[test]
     fn descent_switch_keeps_position_and_velocity() {
         let mut ode =
-            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, &calm)
+            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, WindProfile::calm())
                 .unwrap();
         let mut y = ode.initial_state();
         let q = nalgebra::UnitQuaternion::from_euler_angles(0.1, 1.2, -0.4);
@@ -658,7 +656,7 @@ mod tests {
             descent_drag_area: 1000.0,
             ..BreakawayParams::default()
         };
-        let mut ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, &calm).unwrap();
+        let mut ode = BreakawayOde::new(p, AtmosphereModel::Ussa1976, WindProfile::calm()).unwrap();
         ode.phase = Phase::DescentPointMass;
         let mut y = [0.0; STATE_DIM];
         y[3] = 1.0;

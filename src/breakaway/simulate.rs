@@ -4,6 +4,7 @@ use super::dynamics::{BreakawayOde, BreakawayOutputs, Phase, EV_APEX, EV_SLACK, 
 use super::params::BreakawayParams;
 use crate::atmosphere::AtmosphereModel;
 use crate::integrator::{Dopri5, Outcome};
+use crate::wind::WindProfile;
 
 /// Table-3-style results of one flight.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,7 +68,7 @@ impl Default for SimOptions {
 /// `wind(altitude)` returns (north, east) m/s.
 pub fn simulate_flight(
     params: &BreakawayParams,
-    wind: &dyn Fn(f64) -> (f64, f64),
+    wind: &WindProfile,
 ) -> Result<FlightSummary, String> {
     simulate_flight_with(params, wind, &SimOptions::default(), |_, _| {})
 }
@@ -75,11 +76,11 @@ pub fn simulate_flight(
 /// Runs the flight and calls `sample(t, outputs)` every `sample_interval` and at events.
 pub fn simulate_flight_with(
     params: &BreakawayParams,
-    wind: &dyn Fn(f64) -> (f64, f64),
+    wind: &WindProfile,
     opt: &SimOptions,
     mut sample: impl FnMut(f64, &BreakawayOutputs),
 ) -> Result<FlightSummary, String> {
-    let mut ode = BreakawayOde::new(params.clone(), opt.atmosphere, wind)?;
+    let mut ode = BreakawayOde::new(params.clone(), opt.atmosphere, wind.clone())?;
     let mut y = ode.initial_state();
     let mut t = 0.0;
     let mut integ = Dopri5::new(STATE_DIM, opt.rtol, opt.atol);
@@ -167,14 +168,13 @@ mod tests {
             "/resources/wind/mumbai_winter.csv"
         );
         let profile = crate::wind::WindProfile::from_file(std::path::Path::new(path)).unwrap();
-        let calm = move |h: f64| profile.at(h);
-        let c1 = simulate_flight(&BreakawayParams::default(), &calm).unwrap();
+        let c1 = simulate_flight(&BreakawayParams::default(), &profile).unwrap();
         let c2 = simulate_flight(
             &BreakawayParams {
                 holes_top: 1,
                 ..BreakawayParams::default()
             },
-            &calm,
+            &profile,
         )
         .unwrap();
         assert!(c1.landed && c2.landed);
