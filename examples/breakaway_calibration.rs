@@ -18,11 +18,7 @@ const PAPER: [(u32, u32, f64, f64, f64, f64); 2] = [
     (5, 1, 4194.0, 911.0, 3451.0, 6.1),
 ];
 
-fn run(
-    p: &BreakawayParams,
-    wind: &WindProfile,
-    trace: bool,
-) -> Result<FlightSummary, String> {
+fn run(p: &BreakawayParams, wind: &WindProfile, trace: bool) -> Result<FlightSummary, String> {
     let mut k = 0usize;
     simulate_flight_with(p, wind, &SimOptions::default(), |t, o| {
         if trace && (k % 20 == 0 || t < 20.0) {

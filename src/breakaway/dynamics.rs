@@ -196,6 +196,11 @@ impl BreakawayOde {
         self.params.breakaway_altitude - y[2]
     }
 
+    /// The wind profile (without the constant inputs).
+    pub fn wind_profile(&self) -> &WindProfile {
+        &self.wind
+    }
+
     /// Total wind (north, east) at an altitude: profile + constant inputs; non-finite
     /// profile values are treated as calm.
     pub fn wind_at(&self, h: f64) -> (f64, f64) {
@@ -564,7 +569,6 @@ mod tests {
     use super::*;
     use crate::integrator::Dopri5;
 
-
     #[test]
     fn free_lift_at_breakage_matches_hand_calculation() {
         // USSA-76 at 1000 m: ρ = 1.1117, T = 281.65 K, p = 89 875 Pa, g = 9.8036.
@@ -593,9 +597,12 @@ mod tests {
 
     #[test]
     fn valve_time_events_are_located() {
-        let mut ode =
-            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, WindProfile::calm())
-                .unwrap();
+        let mut ode = BreakawayOde::new(
+            BreakawayParams::default(),
+            AtmosphereModel::Ussa1976,
+            WindProfile::calm(),
+        )
+        .unwrap();
         let mut y = ode.initial_state();
         let mut t = 0.0;
         let mut integ = Dopri5::new(STATE_DIM, 1e-7, 1e-6);
@@ -626,9 +633,12 @@ mod tests {
 
     #[test]
     fn descent_switch_keeps_position_and_velocity() {
-        let mut ode =
-            BreakawayOde::new(BreakawayParams::default(), AtmosphereModel::Ussa1976, WindProfile::calm())
-                .unwrap();
+        let mut ode = BreakawayOde::new(
+            BreakawayParams::default(),
+            AtmosphereModel::Ussa1976,
+            WindProfile::calm(),
+        )
+        .unwrap();
         let mut y = ode.initial_state();
         let q = nalgebra::UnitQuaternion::from_euler_angles(0.1, 1.2, -0.4);
         y[0..3].copy_from_slice(&[100.0, -50.0, -3000.0]);

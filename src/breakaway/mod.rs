@@ -25,6 +25,7 @@
 pub mod added_mass;
 pub mod aero;
 pub mod dynamics;
+pub mod fmu;
 pub mod gas;
 pub mod hull;
 pub mod params;

@@ -1,0 +1,400 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{a9e80654-2b6c-d343-7a87-4925e17f75ba}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BreakawayAerostat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="min" factor="0.016666666666666666"/>
+      <DisplayUnit name="h" factor="0.0002777777777777778"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="km" factor="0.001"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000.0"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000.0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000.0"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="g/s" factor="1000.0"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="kPa" factor="0.001"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Events located inside a step (release, touchdown, valves, phase changes)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logAll" description="Every call into the FMU"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="3600.0" tolerance="1e-8" stepSize="1.0"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="envelope_volume" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Total envelope volume (seed 000, Table 1)">
+      <Real unit="m3" min="1.0" max="1000000.0" start="3500.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="hull_length" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Hull length (Table 1)">
+      <Real unit="m" min="1.0" max="500.0" start="40.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="hull_diameter" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Maximum hull diameter (Table 1)">
+      <Real unit="m" min="0.1" max="200.0" start="13.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="fin_area" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Area of one fin including the part inside the envelope (Table 1)">
+      <Real unit="m2" min="0.0" max="10000.0" start="130.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="fin_area_inside_envelope" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Part of the envelope included in one fin&apos;s area (Table 1)">
+      <Real unit="m2" min="0.0" max="10000.0" start="12.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="fin_height" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Fin tip height from the envelope centreline (Table 1)">
+      <Real unit="m" min="0.0" max="200.0" start="9.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="fin_root_chord" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Fin root chord (Table 1)">
+      <Real unit="m" min="0.0" max="200.0" start="8.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="fin_tip_chord" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Fin tip chord (Table 1)">
+      <Real unit="m" min="0.0" max="200.0" start="3.3"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="fin_ac_from_nose" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Fin aerodynamic centre from the nose (Table 1)">
+      <Real unit="m" min="0.0" max="500.0" start="35.5"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="fin_cp_from_nose" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Fin centre of pressure from the nose (Table 1, assumed; informative: fin forces act at the AC)">
+      <Real unit="m" min="0.0" max="500.0" start="38.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="hull_surface_area" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Envelope surface area, hull only (Table 1; informative)">
+      <Real unit="m2" min="0.0" max="1000000.0" start="1290.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="wetted_area" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Total wetted area (Table 1; informative)">
+      <Real unit="m2" min="0.0" max="1000000.0" start="1644.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="lateral_area" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Lateral projected area of the envelope (Table 1; informative)">
+      <Real unit="m2" min="0.0" max="1000000.0" start="396.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="all_up_mass" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Maximum all-up mass without the lifting gas, payload included (Table 1)">
+      <Real unit="kg" min="1.0" max="1000000.0" start="1750.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="payload_mass" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Payload, part of all_up_mass (Table 1)">
+      <Real unit="kg" min="0.0" max="1000000.0" start="300.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="tether_linear_density" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Tether mass per length (Table 1)">
+      <Real unit="kg/m" min="0.0" max="100.0" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="tether_length" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="Tether length (Table 1; the tether parts at the aerostat, assumption 2)">
+      <Real unit="m" min="0.0" max="100000.0" start="1500.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="attached_tether_length" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="Tether length that stays attached after breakage (0 by assumption 2)">
+      <Real unit="m" min="0.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="cg_height" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="Height of the centre of gravity below the central axis (Table 1)">
+      <Real unit="m" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="cg_from_nose" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="Centre of gravity from the nose (Table 1)">
+      <Real unit="m" min="0.0" max="500.0" start="24.84"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="cv_from_nose" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="Centre of volume from the nose (Table 1): the body origin">
+      <Real unit="m" min="0.0" max="500.0" start="19.78"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="breakaway_altitude" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="Altitude of the tether breakage above sea level (Table 1)">
+      <Real unit="m" displayUnit="km" min="-400.0" max="20000.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="ground_altitude" valueReference="23" causality="parameter" variability="fixed" initial="exact" description="Ground altitude above sea level, where the flight ends">
+      <Real unit="m" displayUnit="km" min="-400.0" max="20000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="holes_bottom" valueReference="24" causality="parameter" variability="fixed" initial="exact" description="Number of emergency deflation holes at the bottom of the hull (Table 2)">
+      <Integer min="0" max="100" start="5"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="holes_top" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="Number of emergency deflation holes at the top of the hull (Table 2)">
+      <Integer min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="hole_diameter" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="Diameter of one hole (not in the paper: calibrated on Table 3, configurations 1-2)">
+      <Real unit="m" min="0.0" max="10.0" start="0.265"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="hole_x_from_nose" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="Station of the holes from the nose (the paper&apos;s figures: mid-hull)">
+      <Real unit="m" min="0.0" max="500.0" start="19.78"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="hole_discharge_coefficient" valueReference="28" causality="parameter" variability="fixed" initial="exact" description="Orifice discharge coefficient C_d (sharp-edged orifice)">
+      <Real unit="1" min="0.0" max="1.0" start="0.6"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="detection_delay" valueReference="29" causality="parameter" variability="fixed" initial="exact" description="Delay from breakage to the start of valve opening (assumption 5)">
+      <Real unit="s" min="0.0" max="3600.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="valve_opening_time" valueReference="30" causality="parameter" variability="fixed" initial="exact" description="Time for a valve to open fully (assumption 5)">
+      <Real unit="s" min="0.0" max="3600.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="hull_superpressure" valueReference="31" causality="parameter" variability="fixed" initial="exact" description="Superpressure the ballonet keeps at the hull bottom during the ascent (calibrated)">
+      <Real unit="Pa" min="0.0" max="10000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="ballonet_max_fraction" valueReference="32" causality="parameter" variability="fixed" initial="exact" description="Largest fraction of the hull the ballonet can fill; below (1 - this) of the hull in helium the hull goes slack">
+      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="descent_drag_area" valueReference="33" causality="parameter" variability="fixed" initial="exact" description="Drag area C_D*S of the flaccid hull in the point-mass descent (calibrated)">
+      <Real unit="m2" min="0.01" max="100000.0" start="105.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="descent_added_mass_factor" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="Added mass of the point-mass descent as a fraction of the displaced air">
+      <Real unit="1" min="0.0" max="10.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="hull_drag_coefficient" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="Hull zero-lift drag coefficient C_DH0 on volume^(2/3) (Hoerner)">
+      <Real unit="1" min="0.0" max="1.0" start="0.025"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="fin_lift_slope" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="Fin lift-curve slope per radian (Helmbold, aspect ratio 1-2)">
+      <Real unit="1" min="0.0" max="10.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="fin_efficiency" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="Fin efficiency eta_f with hull interference (Jones &amp; DeLaurier: 0.3-0.6)">
+      <Real unit="1" min="0.0" max="1.0" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="crossflow_drag_coefficient" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="Cross-flow drag coefficient C_dn of a cylinder (Jorgensen, subcritical)">
+      <Real unit="1" min="0.0" max="5.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="include_jet_thrust" valueReference="39" causality="parameter" variability="fixed" initial="exact" description="Apply the valves&apos; jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="atmosphere_model" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Atmosphere: 1 NASA Glenn, 2 US Standard Atmosphere 1976">
+      <Integer min="1" max="2" start="2"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="wind_profile" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Wind: none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps">
+      <String start="mumbai_winter"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="descent_model" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="Descent model after the apex: 1 point mass (the paper&apos;s), 2 6-DOF">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="terminate_on_landing" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="At touchdown, end the step with fmi2Discard and fmi2Terminated (else the state freezes and stepping goes on)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="wind_north" valueReference="44" causality="input" variability="continuous" description="Northward wind added to the profile (gusts from the master)">
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="wind_east" valueReference="45" causality="input" variability="continuous" description="Eastward wind added to the profile">
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="altitude" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Altitude of the centre of volume above sea level">
+      <Real unit="m" displayUnit="km"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="north" valueReference="47" causality="output" variability="continuous" initial="calculated" description="North of the breakaway point">
+      <Real unit="m" displayUnit="km"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="east" valueReference="48" causality="output" variability="continuous" initial="calculated" description="East of the breakaway point">
+      <Real unit="m" displayUnit="km"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="drift" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Horizontal distance from the breakaway point">
+      <Real unit="m" displayUnit="km"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="vertical_velocity" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Vertical velocity, up positive">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="airspeed" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Speed relative to the air">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="roll" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Roll angle (ZYX Euler; frozen in the point-mass descent)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="pitch" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Pitch angle">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="yaw" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Yaw angle (heading of the nose)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="angle_of_attack" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Angle of attack atan2(w_r, u_r); 0 in the point-mass descent">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="helium_mass" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Helium in the hull">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="gas_volume" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Helium volume">
+      <Real unit="m3"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="superpressure" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Superpressure at the lowest point of the gas">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="vent_rate" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Helium leaving through the holes">
+      <Real unit="kg/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="valve_thrust" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Jet thrust of the venting gas, sum over the holes (upper bound, C_v = 1)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="net_lift" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Static lift: buoyancy minus weight">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="phase" valueReference="62" causality="output" variability="discrete" initial="calculated" description="1 ascent, 2 descent, 3 landed">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="landed" valueReference="63" causality="output" variability="discrete" initial="calculated" description="The aerostat has touched down">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="max_altitude" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Highest altitude so far">
+      <Real unit="m" displayUnit="km"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="apex_time" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Time of the apex from breakage (0 before it)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="landing_time" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Time of touchdown from breakage (0 before it)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="impact_velocity" valueReference="67" causality="output" variability="continuous" initial="calculated" description="Descent rate at touchdown (0 before it)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="solver_steps" valueReference="68" causality="output" variability="discrete" initial="calculated" description="Accepted integrator steps so far">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="solver_rhs_evaluations" valueReference="69" causality="output" variability="discrete" initial="calculated" description="Right-hand-side evaluations so far">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,499 @@
+//! BreakawayAerostat as an FMI co-simulation model: the variable table and the [`Model`]
+//! implementation over [`BreakawayOde`].
+//!
+//! Time in the FMU: breakage happens at the experiment's start time; `landing_time` and
+//! `apex_time` are counted from it.
+
+use super::aero::AeroParams;
+use super::dynamics::{BreakawayOde, Phase, EV_TOUCHDOWN, STATE_DIM};
+use super::params::{BreakawayParams, DescentModel};
+use crate::atmosphere::AtmosphereModel;
+use crate::codec::{CodecError, Reader, Writer};
+use crate::integrator::{Dopri5, Outcome};
+use crate::model::{Context, DefaultExperiment, Model, ModelError, ModelInfo, StepResult};
+use crate::variable_table;
+use crate::variables::{Values, Var};
+use crate::wind::WindProfile;
+
+variable_table! {
+    pub enum V; pub static VARIABLES;
+    Time => Var::time(),
+    EnvelopeVolume => Var::real_parameter("envelope_volume", 3500.0, "m3", 1.0, 1.0e6, "Total envelope volume (seed 000, Table 1)"),
+    HullLength => Var::real_parameter("hull_length", 40.0, "m", 1.0, 500.0, "Hull length (Table 1)"),
+    HullDiameter => Var::real_parameter("hull_diameter", 13.0, "m", 0.1, 200.0, "Maximum hull diameter (Table 1)"),
+    FinArea => Var::real_parameter("fin_area", 130.0, "m2", 0.0, 1.0e4, "Area of one fin including the part inside the envelope (Table 1)"),
+    FinAreaInsideEnvelope => Var::real_parameter("fin_area_inside_envelope", 12.0, "m2", 0.0, 1.0e4, "Part of the envelope included in one fin's area (Table 1)"),
+    FinHeight => Var::real_parameter("fin_height", 9.0, "m", 0.0, 200.0, "Fin tip height from the envelope centreline (Table 1)"),
+    FinRootChord => Var::real_parameter("fin_root_chord", 8.0, "m", 0.0, 200.0, "Fin root chord (Table 1)"),
+    FinTipChord => Var::real_parameter("fin_tip_chord", 3.3, "m", 0.0, 200.0, "Fin tip chord (Table 1)"),
+    FinAcFromNose => Var::real_parameter("fin_ac_from_nose", 35.5, "m", 0.0, 500.0, "Fin aerodynamic centre from the nose (Table 1)"),
+    FinCpFromNose => Var::real_parameter("fin_cp_from_nose", 38.0, "m", 0.0, 500.0, "Fin centre of pressure from the nose (Table 1, assumed; informative: fin forces act at the AC)"),
+    HullSurfaceArea => Var::real_parameter("hull_surface_area", 1290.0, "m2", 0.0, 1.0e6, "Envelope surface area, hull only (Table 1; informative)"),
+    WettedArea => Var::real_parameter("wetted_area", 1644.0, "m2", 0.0, 1.0e6, "Total wetted area (Table 1; informative)"),
+    LateralArea => Var::real_parameter("lateral_area", 396.0, "m2", 0.0, 1.0e6, "Lateral projected area of the envelope (Table 1; informative)"),
+    AllUpMass => Var::real_parameter("all_up_mass", 1750.0, "kg", 1.0, 1.0e6, "Maximum all-up mass without the lifting gas, payload included (Table 1)"),
+    PayloadMass => Var::real_parameter("payload_mass", 300.0, "kg", 0.0, 1.0e6, "Payload, part of all_up_mass (Table 1)"),
+    TetherLinearDensity => Var::real_parameter("tether_linear_density", 0.4, "kg/m", 0.0, 100.0, "Tether mass per length (Table 1)"),
+    TetherLength => Var::real_parameter("tether_length", 1500.0, "m", 0.0, 1.0e5, "Tether length (Table 1; the tether parts at the aerostat, assumption 2)"),
+    AttachedTetherLength => Var::real_parameter("attached_tether_length", 0.0, "m", 0.0, 1.0e5, "Tether length that stays attached after breakage (0 by assumption 2)"),
+    CgHeight => Var::real_parameter("cg_height", 0.0, "m", -100.0, 100.0, "Height of the centre of gravity below the central axis (Table 1)"),
+    CgFromNose => Var::real_parameter("cg_from_nose", 24.84, "m", 0.0, 500.0, "Centre of gravity from the nose (Table 1)"),
+    CvFromNose => Var::real_parameter("cv_from_nose", 19.78, "m", 0.0, 500.0, "Centre of volume from the nose (Table 1): the body origin"),
+    BreakawayAltitude => Var::real_parameter("breakaway_altitude", 1000.0, "m", -400.0, 20_000.0, "Altitude of the tether breakage above sea level (Table 1)").display("km"),
+    GroundAltitude => Var::real_parameter("ground_altitude", 0.0, "m", -400.0, 20_000.0, "Ground altitude above sea level, where the flight ends").display("km"),
+    HolesBottom => Var::integer_parameter("holes_bottom", 5, 0, 100, "Number of emergency deflation holes at the bottom of the hull (Table 2)"),
+    HolesTop => Var::integer_parameter("holes_top", 0, 0, 100, "Number of emergency deflation holes at the top of the hull (Table 2)"),
+    HoleDiameter => Var::real_parameter("hole_diameter", 0.265, "m", 0.0, 10.0, "Diameter of one hole (not in the paper: calibrated on Table 3, configurations 1-2)"),
+    HoleXFromNose => Var::real_parameter("hole_x_from_nose", 19.78, "m", 0.0, 500.0, "Station of the holes from the nose (the paper's figures: mid-hull)"),
+    HoleDischargeCoefficient => Var::real_parameter("hole_discharge_coefficient", 0.6, "1", 0.0, 1.0, "Orifice discharge coefficient C_d (sharp-edged orifice)"),
+    DetectionDelay => Var::real_parameter("detection_delay", 10.0, "s", 0.0, 3600.0, "Delay from breakage to the start of valve opening (assumption 5)"),
+    ValveOpeningTime => Var::real_parameter("valve_opening_time", 5.0, "s", 0.0, 3600.0, "Time for a valve to open fully (assumption 5)"),
+    HullSuperpressure => Var::real_parameter("hull_superpressure", 10.0, "Pa", 0.0, 1.0e4, "Superpressure the ballonet keeps at the hull bottom during the ascent (calibrated)"),
+    BallonetMaxFraction => Var::real_parameter("ballonet_max_fraction", 1.0, "1", 0.0, 1.0, "Largest fraction of the hull the ballonet can fill; below (1 - this) of the hull in helium the hull goes slack"),
+    DescentDragArea => Var::real_parameter("descent_drag_area", 105.0, "m2", 0.01, 1.0e5, "Drag area C_D*S of the flaccid hull in the point-mass descent (calibrated)"),
+    DescentAddedMassFactor => Var::real_parameter("descent_added_mass_factor", 0.5, "1", 0.0, 10.0, "Added mass of the point-mass descent as a fraction of the displaced air"),
+    HullDragCoefficient => Var::real_parameter("hull_drag_coefficient", 0.025, "1", 0.0, 1.0, "Hull zero-lift drag coefficient C_DH0 on volume^(2/3) (Hoerner)"),
+    FinLiftSlope => Var::real_parameter("fin_lift_slope", 2.0, "1", 0.0, 10.0, "Fin lift-curve slope per radian (Helmbold, aspect ratio 1-2)"),
+    FinEfficiency => Var::real_parameter("fin_efficiency", 0.4, "1", 0.0, 1.0, "Fin efficiency eta_f with hull interference (Jones & DeLaurier: 0.3-0.6)"),
+    CrossflowDragCoefficient => Var::real_parameter("crossflow_drag_coefficient", 1.2, "1", 0.0, 5.0, "Cross-flow drag coefficient C_dn of a cylinder (Jorgensen, subcritical)"),
+    IncludeJetThrust => Var::boolean_parameter("include_jet_thrust", false, "Apply the valves' jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)"),
+    AtmosphereModelVar => Var::integer_parameter("atmosphere_model", 2, 1, 2, "Atmosphere: 1 NASA Glenn, 2 US Standard Atmosphere 1976"),
+    WindProfileVar => Var::string_parameter("wind_profile", "mumbai_winter", "Wind: none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps"),
+    DescentModelVar => Var::integer_parameter("descent_model", 1, 1, 2, "Descent model after the apex: 1 point mass (the paper's), 2 6-DOF"),
+    TerminateOnLanding => Var::boolean_parameter("terminate_on_landing", false, "At touchdown, end the step with fmi2Discard and fmi2Terminated (else the state freezes and stepping goes on)"),
+    WindNorth => Var::real_input("wind_north", 0.0, "m/s", -100.0, 100.0, "Northward wind added to the profile (gusts from the master)"),
+    WindEast => Var::real_input("wind_east", 0.0, "m/s", -100.0, 100.0, "Eastward wind added to the profile"),
+    Altitude => Var::real_output("altitude", "m", "Altitude of the centre of volume above sea level").display("km"),
+    North => Var::real_output("north", "m", "North of the breakaway point").display("km"),
+    East => Var::real_output("east", "m", "East of the breakaway point").display("km"),
+    Drift => Var::real_output("drift", "m", "Horizontal distance from the breakaway point").display("km"),
+    VerticalVelocity => Var::real_output("vertical_velocity", "m/s", "Vertical velocity, up positive"),
+    Airspeed => Var::real_output("airspeed", "m/s", "Speed relative to the air"),
+    Roll => Var::real_output("roll", "rad", "Roll angle (ZYX Euler; frozen in the point-mass descent)").display("deg"),
+    Pitch => Var::real_output("pitch", "rad", "Pitch angle").display("deg"),
+    Yaw => Var::real_output("yaw", "rad", "Yaw angle (heading of the nose)").display("deg"),
+    AngleOfAttack => Var::real_output("angle_of_attack", "rad", "Angle of attack atan2(w_r, u_r); 0 in the point-mass descent").display("deg"),
+    HeliumMass => Var::real_output("helium_mass", "kg", "Helium in the hull"),
+    GasVolume => Var::real_output("gas_volume", "m3", "Helium volume"),
+    Superpressure => Var::real_output("superpressure", "Pa", "Superpressure at the lowest point of the gas"),
+    VentRate => Var::real_output("vent_rate", "kg/s", "Helium leaving through the holes"),
+    ValveThrust => Var::real_output("valve_thrust", "N", "Jet thrust of the venting gas, sum over the holes (upper bound, C_v = 1)"),
+    NetLift => Var::real_output("net_lift", "N", "Static lift: buoyancy minus weight"),
+    PhaseVar => Var::integer_output("phase", "1 ascent, 2 descent, 3 landed"),
+    Landed => Var::boolean_output("landed", "The aerostat has touched down"),
+    MaxAltitude => Var::real_output("max_altitude", "m", "Highest altitude so far").display("km"),
+    ApexTime => Var::real_output("apex_time", "s", "Time of the apex from breakage (0 before it)"),
+    LandingTime => Var::real_output("landing_time", "s", "Time of touchdown from breakage (0 before it)"),
+    ImpactVelocity => Var::real_output("impact_velocity", "m/s", "Descent rate at touchdown (0 before it)"),
+    SolverSteps => Var::integer_output("solver_steps", "Accepted integrator steps so far"),
+    SolverRhsEvaluations => Var::integer_output("solver_rhs_evaluations", "Right-hand-side evaluations so far"),
+}
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_identifier: "BreakawayAerostat",
+    model_name: "BreakawayAerostat",
+    description: "Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind",
+    variables: VARIABLES,
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 3600.0,
+        tolerance: 1e-8,
+        step_size: 1.0,
+    },
+    documentation_html: include_str!("doc.html"),
+    resources: &[
+        ("wind/mumbai_winter.csv", "resources/wind/mumbai_winter.csv"),
+        ("wind/mumbai_spring.csv", "resources/wind/mumbai_spring.csv"),
+        ("wind/mumbai_summer.csv", "resources/wind/mumbai_summer.csv"),
+        ("wind/mumbai_autumn.csv", "resources/wind/mumbai_autumn.csv"),
+    ],
+    create: || Box::new(Breakaway::default()),
+};
+
+/// Relative tolerance when the importer sets none.
+pub const DEFAULT_RTOL: f64 = 1e-8;
+/// Largest internal step (s): keeps the apex and touchdown crossings single within a step.
+const H_MAX: f64 = 2.0;
+
+/// The model's parameters from the FMU's values.
+pub fn params_from_values(v: &Values) -> Result<(BreakawayParams, AtmosphereModel), ModelError> {
+    let descent_model =
+        DescentModel::from_index(v.integer(V::DescentModelVar)).ok_or_else(|| {
+            ModelError::error(format!(
+                "descent_model = {} is not 1 (point mass) or 2 (6-DOF)",
+                v.integer(V::DescentModelVar)
+            ))
+        })?;
+    let atmosphere =
+        AtmosphereModel::from_index(v.integer(V::AtmosphereModelVar)).ok_or_else(|| {
+            ModelError::error(format!(
+                "atmosphere_model = {} is not 1 (NASA Glenn) or 2 (USSA-1976)",
+                v.integer(V::AtmosphereModelVar)
+            ))
+        })?;
+    let d = BreakawayParams::default();
+    let p = BreakawayParams {
+        envelope_volume: v.real(V::EnvelopeVolume),
+        hull_length: v.real(V::HullLength),
+        hull_diameter: v.real(V::HullDiameter),
+        fin_area: v.real(V::FinArea),
+        fin_area_inside_envelope: v.real(V::FinAreaInsideEnvelope),
+        fin_height: v.real(V::FinHeight),
+        fin_root_chord: v.real(V::FinRootChord),
+        fin_tip_chord: v.real(V::FinTipChord),
+        fin_ac_from_nose: v.real(V::FinAcFromNose),
+        fin_cp_from_nose: v.real(V::FinCpFromNose),
+        hull_surface_area: v.real(V::HullSurfaceArea),
+        wetted_area: v.real(V::WettedArea),
+        lateral_area: v.real(V::LateralArea),
+        all_up_mass: v.real(V::AllUpMass),
+        payload_mass: v.real(V::PayloadMass),
+        tether_linear_density: v.real(V::TetherLinearDensity),
+        tether_length: v.real(V::TetherLength),
+        attached_tether_length: v.real(V::AttachedTetherLength),
+        cg_height: v.real(V::CgHeight),
+        cg_from_nose: v.real(V::CgFromNose),
+        cv_from_nose: v.real(V::CvFromNose),
+        breakaway_altitude: v.real(V::BreakawayAltitude),
+        ground_altitude: v.real(V::GroundAltitude),
+        holes_bottom: v.integer(V::HolesBottom).max(0) as u32,
+        holes_top: v.integer(V::HolesTop).max(0) as u32,
+        hole_diameter: v.real(V::HoleDiameter),
+        hole_x_from_nose: v.real(V::HoleXFromNose),
+        hole_discharge_coefficient: v.real(V::HoleDischargeCoefficient),
+        detection_delay: v.real(V::DetectionDelay),
+        valve_opening_time: v.real(V::ValveOpeningTime),
+        hull_superpressure: v.real(V::HullSuperpressure),
+        ballonet_max_fraction: v.real(V::BallonetMaxFraction),
+        descent_model,
+        descent_drag_area: v.real(V::DescentDragArea),
+        descent_added_mass_factor: v.real(V::DescentAddedMassFactor),
+        include_jet_thrust: v.boolean(V::IncludeJetThrust),
+        aero: AeroParams {
+            c_dh0: v.real(V::HullDragCoefficient),
+            fin_lift_slope: v.real(V::FinLiftSlope),
+            eta_f: v.real(V::FinEfficiency),
+            c_dn: v.real(V::CrossflowDragCoefficient),
+            ..d.aero
+        },
+        ..d
+    };
+    let checks: [(bool, String); 5] = [
+        (
+            p.payload_mass <= p.all_up_mass,
+            format!(
+                "payload_mass = {} kg exceeds all_up_mass = {} kg, which includes it",
+                p.payload_mass, p.all_up_mass
+            ),
+        ),
+        (
+            p.fin_area_inside_envelope <= p.fin_area,
+            format!(
+                "fin_area_inside_envelope = {} m2 exceeds fin_area = {} m2",
+                p.fin_area_inside_envelope, p.fin_area
+            ),
+        ),
+        (
+            p.hull_diameter <= p.hull_length,
+            format!(
+                "hull_diameter = {} m exceeds hull_length = {} m (the hull is prolate)",
+                p.hull_diameter, p.hull_length
+            ),
+        ),
+        (
+            p.breakaway_altitude > p.ground_altitude,
+            format!(
+                "breakaway_altitude = {} m must be above ground_altitude = {} m",
+                p.breakaway_altitude, p.ground_altitude
+            ),
+        ),
+        (
+            p.attached_tether_length <= p.tether_length,
+            format!(
+                "attached_tether_length = {} m exceeds tether_length = {} m",
+                p.attached_tether_length, p.tether_length
+            ),
+        ),
+    ];
+    for (ok, msg) in checks {
+        if !ok {
+            return Err(ModelError::error(msg));
+        }
+    }
+    p.validate().map_err(ModelError::error)?;
+    Ok((p, atmosphere))
+}
+
+/// The BreakawayAerostat model.
+pub struct Breakaway {
+    ode: Option<BreakawayOde>,
+    y: [f64; STATE_DIM],
+    solver: Dopri5,
+    terminate_on_landing: bool,
+    /// The experiment's start time: the moment of breakage.
+    start_time: f64,
+    /// Time since breakage of the state `y`.
+    tau: f64,
+    max_altitude: f64,
+    apex_time: f64,
+    landing_time: f64,
+    impact_velocity: f64,
+}
+
+impl Default for Breakaway {
+    fn default() -> Self {
+        Breakaway {
+            ode: None,
+            y: [0.0; STATE_DIM],
+            solver: Dopri5::new(STATE_DIM, DEFAULT_RTOL, 1e-6),
+            terminate_on_landing: false,
+            start_time: 0.0,
+            tau: 0.0,
+            max_altitude: 0.0,
+            apex_time: 0.0,
+            landing_time: 0.0,
+            impact_velocity: 0.0,
+        }
+    }
+}
+
+fn new_solver(rtol: f64) -> Dopri5 {
+    let mut s = Dopri5::new(STATE_DIM, rtol, 1e-6);
+    // position, quaternion, velocity, rates, helium
+    s.atol = vec![
+        1e-6, 1e-6, 1e-6, 1e-10, 1e-10, 1e-10, 1e-10, 1e-8, 1e-8, 1e-8, 1e-10, 1e-10, 1e-10, 1e-8,
+    ];
+    s.h_max = H_MAX;
+    s
+}
+
+impl Breakaway {
+    fn track(&mut self, t: f64) {
+        if let Some(ode) = &self.ode {
+            let out = ode.outputs(t, &self.y);
+            self.max_altitude = self.max_altitude.max(out.altitude);
+        }
+    }
+
+    fn build(values: &Values, wind: WindProfile) -> Result<(BreakawayOde, bool), ModelError> {
+        let (p, atm) = params_from_values(values)?;
+        let mut ode = BreakawayOde::new(p, atm, wind).map_err(ModelError::error)?;
+        ode.wind_north = values.real(V::WindNorth);
+        ode.wind_east = values.real(V::WindEast);
+        Ok((ode, values.boolean(V::TerminateOnLanding)))
+    }
+}
+
+impl Model for Breakaway {
+    fn initialize(
+        &mut self,
+        ctx: &Context,
+        values: &Values,
+        start_time: f64,
+    ) -> Result<(), ModelError> {
+        let spec = values.string(V::WindProfileVar);
+        let wind = crate::wind::resolve(spec, ctx.resource_dir)
+            .map_err(|e| ModelError::error(format!("wind_profile = '{spec}': {e}")))?;
+        let (ode, terminate) = Self::build(values, wind)?;
+        let y = ode.initial_state();
+        *self = Breakaway {
+            y,
+            solver: new_solver(ctx.tolerance.unwrap_or(DEFAULT_RTOL)),
+            terminate_on_landing: terminate,
+            start_time,
+            max_altitude: ode.outputs(0.0, &y).altitude,
+            ode: Some(ode),
+            ..Breakaway::default()
+        };
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        ctx: &Context,
+        values: &Values,
+        t: f64,
+        t_end: f64,
+    ) -> Result<StepResult, ModelError> {
+        let Some(ode) = self.ode.as_mut() else {
+            return Err(ModelError::error("the model is not initialized"));
+        };
+        ode.wind_north = values.real(V::WindNorth);
+        ode.wind_east = values.real(V::WindEast);
+        if ode.phase == Phase::Landed {
+            return Ok(StepResult::Completed);
+        }
+        // Integrate in time since breakage (the experiment's start), as the ODE expects.
+        let y_backup = self.y;
+        let phase_backup = ode.phase;
+        let start = self.start_time;
+        let mut tau = t - start;
+        let tau_end = t_end - start;
+        let mut events = 0;
+        loop {
+            let ode = self.ode.as_mut().expect("initialized");
+            match self.solver.advance(ode, &mut tau, &mut self.y, tau_end) {
+                Ok(Outcome::Reached) => {
+                    self.tau = tau;
+                    self.track(tau);
+                    return Ok(StepResult::Completed);
+                }
+                Ok(Outcome::Event { index }) => {
+                    let ode = self.ode.as_mut().expect("initialized");
+                    let before = ode.phase;
+                    let out = ode.outputs(tau, &self.y);
+                    self.tau = tau;
+                    self.max_altitude = self.max_altitude.max(out.altitude);
+                    if ode.handle_event(index, tau, &mut self.y) {
+                        self.solver.set_step_size(0.0);
+                        if before == Phase::Ascent6Dof && ode.phase != Phase::Landed {
+                            self.apex_time = tau;
+                            ctx.logger.event(&format!(
+                                "t = {tau:.3} s: apex at {:.1} m, {:.1} kg of helium left; descent",
+                                out.altitude, out.helium_mass
+                            ));
+                        }
+                        if index == EV_TOUCHDOWN && ode.phase == Phase::Landed {
+                            self.landing_time = tau;
+                            self.impact_velocity = -out.vertical_velocity;
+                            ctx.logger.event(&format!(
+                                "t = {tau:.3} s: touchdown {:.0} m from the breakaway point at {:.2} m/s",
+                                out.drift, self.impact_velocity
+                            ));
+                            if self.terminate_on_landing {
+                                return Ok(StepResult::Terminated { time: start + tau });
+                            }
+                            return Ok(StepResult::Completed);
+                        }
+                    }
+                }
+                Err(e) => {
+                    self.y = y_backup;
+                    if let Some(ode) = self.ode.as_mut() {
+                        ode.phase = phase_backup;
+                    }
+                    return Err(ModelError::discard(format!("integration failed: {e}")));
+                }
+            }
+            events += 1;
+            if events > 10_000 {
+                self.y = y_backup;
+                if let Some(ode) = self.ode.as_mut() {
+                    ode.phase = phase_backup;
+                }
+                return Err(ModelError::discard("more than 10000 events in one step"));
+            }
+        }
+    }
+
+    fn write_outputs(&self, v: &mut Values) {
+        let Some(ode) = &self.ode else { return };
+        let o = ode.outputs(self.tau, &self.y);
+        v.set_real(V::Altitude, o.altitude);
+        v.set_real(V::North, o.north);
+        v.set_real(V::East, o.east);
+        v.set_real(V::Drift, o.drift);
+        v.set_real(V::VerticalVelocity, o.vertical_velocity);
+        v.set_real(V::Airspeed, o.airspeed);
+        v.set_real(V::Roll, o.roll);
+        v.set_real(V::Pitch, o.pitch);
+        v.set_real(V::Yaw, o.yaw);
+        v.set_real(V::AngleOfAttack, o.angle_of_attack);
+        v.set_real(V::HeliumMass, o.helium_mass);
+        v.set_real(V::GasVolume, o.gas_volume);
+        v.set_real(V::Superpressure, o.superpressure);
+        v.set_real(V::VentRate, o.vent_rate);
+        v.set_real(V::ValveThrust, o.valve_thrust);
+        v.set_real(V::NetLift, o.net_lift);
+        let phase = match ode.phase {
+            Phase::Ascent6Dof => 1,
+            Phase::DescentPointMass | Phase::Descent6Dof => 2,
+            Phase::Landed => 3,
+        };
+        v.set_integer(V::PhaseVar, phase);
+        v.set_boolean(V::Landed, ode.phase == Phase::Landed);
+        v.set_real(V::MaxAltitude, self.max_altitude);
+        v.set_real(V::ApexTime, self.apex_time);
+        v.set_real(V::LandingTime, self.landing_time);
+        v.set_real(V::ImpactVelocity, self.impact_velocity);
+        v.set_integer(
+            V::SolverSteps,
+            self.solver.stats.steps.min(i32::MAX as u64) as i32,
+        );
+        v.set_integer(
+            V::SolverRhsEvaluations,
+            self.solver.stats.rhs_evals.min(i32::MAX as u64) as i32,
+        );
+    }
+
+    fn save(&self, w: &mut Writer) {
+        w.f64s(&self.y);
+        let phase = self.ode.as_ref().map_or(255, |o| o.phase as u8);
+        w.u8(phase);
+        w.bool(self.terminate_on_landing);
+        w.f64(self.start_time);
+        w.f64(self.tau);
+        w.f64(self.max_altitude);
+        w.f64(self.apex_time);
+        w.f64(self.landing_time);
+        w.f64(self.impact_velocity);
+        w.f64(self.solver.rtol);
+        self.solver.save(w);
+        // The wind profile itself, so that a state restores without the resources folder.
+        match &self.ode {
+            Some(o) => {
+                w.bool(true);
+                w.f64s(o.wind_profile().altitudes());
+                w.f64s(o.wind_profile().east());
+                w.f64s(o.wind_profile().north());
+            }
+            None => w.bool(false),
+        }
+    }
+
+    fn load(&mut self, r: &mut Reader, values: &Values) -> Result<(), CodecError> {
+        let mut y = [0.0; STATE_DIM];
+        r.f64s_into(&mut y)?;
+        let phase = r.u8()?;
+        let terminate_on_landing = r.bool()?;
+        let start_time = r.f64()?;
+        let tau = r.f64()?;
+        let max_altitude = r.f64()?;
+        let apex_time = r.f64()?;
+        let landing_time = r.f64()?;
+        let impact_velocity = r.f64()?;
+        let rtol = r.f64()?;
+        let mut solver = new_solver(rtol);
+        solver.load(r)?;
+        let ode = if r.bool()? {
+            let alts = r.f64s()?;
+            let east = r.f64s()?;
+            let north = r.f64s()?;
+            let wind = WindProfile::from_columns(alts, east, north).map_err(CodecError)?;
+            let (mut ode, _) = Self::build(values, wind).map_err(|e| CodecError(e.message))?;
+            ode.phase = match phase {
+                0 => Phase::Ascent6Dof,
+                1 => Phase::DescentPointMass,
+                2 => Phase::Descent6Dof,
+                3 => Phase::Landed,
+                _ => return Err(CodecError(format!("bad phase {phase}"))),
+            };
+            Some(ode)
+        } else {
+            None
+        };
+        *self = Breakaway {
+            ode,
+            y,
+            solver,
+            terminate_on_landing,
+            start_time,
+            tau,
+            max_altitude,
+            apex_time,
+            landing_time,
+            impact_velocity,
+        };
+        Ok(())
+    }
+}
