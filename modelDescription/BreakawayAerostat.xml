@@ -60,7 +60,7 @@
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
     <Category name="logAll" description="Every call into the FMU"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="3600.0" tolerance="1e-8" stepSize="1.0"/>
+  <DefaultExperiment startTime="0.0" stopTime="3600.0" tolerance="1e-9" stepSize="1.0"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time">

@@ -97,7 +97,7 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment {
         start_time: 0.0,
         stop_time: 3600.0,
-        tolerance: 1e-8,
+        tolerance: 1e-9,
         step_size: 1.0,
     },
     documentation_html: include_str!("doc.html"),
@@ -111,7 +111,7 @@ pub static INFO: ModelInfo = ModelInfo {
 };
 
 /// Relative tolerance when the importer sets none.
-pub const DEFAULT_RTOL: f64 = 1e-8;
+pub const DEFAULT_RTOL: f64 = 1e-9;
 /// Largest internal step (s): keeps the apex and touchdown crossings single within a step.
 const H_MAX: f64 = 2.0;
 

@@ -1,0 +1,124 @@
+//! BreakawayAerostat through its `Model` (the code behind the FMU, without the C boundary).
+
+use aerostat_fmu::breakaway::fmu::{Breakaway, V, VARIABLES};
+use aerostat_fmu::fmi2::Logger;
+use aerostat_fmu::model::{Context, Model, StepResult};
+use aerostat_fmu::variables::Values;
+use std::path::PathBuf;
+
+fn resources() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources")
+}
+
+/// Runs from breakage with communication step `dt` until `t_end` or the landing, calling
+/// `f(t, outputs)` after each step.
+fn fly(values: &mut Values, t_end: f64, dt: f64, mut f: impl FnMut(f64, &Values)) {
+    let logger = Logger::silent();
+    let res = resources();
+    let ctx = Context {
+        logger: &logger,
+        resource_dir: Some(&res),
+        tolerance: None,
+    };
+    let mut m = Breakaway::default();
+    m.initialize(&ctx, values, 0.0).unwrap();
+    m.write_outputs(values);
+    let mut t = 0.0;
+    while t < t_end - 1e-9 {
+        let te = (t + dt).min(t_end);
+        let r = m.do_step(&ctx, values, t, te).unwrap();
+        assert_eq!(r, StepResult::Completed);
+        t = te;
+        m.write_outputs(values);
+        f(t, values);
+        if values.boolean(V::Landed) {
+            break;
+        }
+    }
+}
+
+fn calm(holes_bottom: i32, holes_top: i32) -> Values {
+    let mut v = Values::from_table(VARIABLES);
+    v.strings[V::WindProfileVar as usize] = "none".into();
+    v.set_integer(V::HolesBottom, holes_bottom);
+    v.set_integer(V::HolesTop, holes_top);
+    v
+}
+
+#[test]
+fn without_holes_and_wind_it_climbs_to_its_static_ceiling_without_lateral_motion() {
+    // Hand calculation (physics.md §3): the hull stays full of the 539.5 kg of helium it
+    // held at 1000 m; it floats where ρ_a · 3500 m³ = 1750 + 539.5 kg, ρ_a = 0.6542 kg/m³,
+    // which USSA-1976 puts at 6.08 km (ρ(6000 m) = 0.6601, ρ(6100 m) = 0.6528 kg/m³).
+    let mut v = calm(0, 0);
+    let mut lateral: f64 = 0.0;
+    fly(&mut v, 4000.0, 10.0, |_, o| {
+        lateral = lateral.max(o.real(V::East).abs())
+    });
+    let h = v.real(V::Altitude);
+    assert!((5950.0..6250.0).contains(&h), "ceiling {h}");
+    assert!(v.real(V::MaxAltitude) < 6600.0);
+    assert!(lateral < 1e-6, "east {lateral}");
+    assert!(!v.boolean(V::Landed));
+}
+
+#[test]
+fn a_symmetric_configuration_without_wind_stays_in_its_vertical_plane() {
+    // Holes on the centreline and a symmetric cross-fin hull, breaking away nose north in
+    // calm air: the flight stays in the north–down plane. (Roll and yaw may jump by π when
+    // the pitch passes the vertical: that is the Euler-angle chart, not a motion.)
+    let mut v = calm(5, 1);
+    let mut worst: f64 = 0.0;
+    fly(&mut v, 5000.0, 5.0, |_, o| {
+        worst = worst.max(o.real(V::East).abs())
+    });
+    assert!(v.boolean(V::Landed));
+    assert!(worst < 1e-6, "out of plane {worst}");
+}
+
+#[test]
+fn results_do_not_depend_on_the_communication_step() {
+    // Configuration 1 in the default (HWM-93) wind, at 1 s and 10 s communication steps.
+    let run = |dt: f64| {
+        let mut v = Values::from_table(VARIABLES);
+        let mut at: Vec<(f64, f64, f64)> = Vec::new();
+        fly(&mut v, 4000.0, dt, |t, o| {
+            if (t / 100.0 - (t / 100.0).round()).abs() < 1e-9 {
+                at.push((t, o.real(V::Altitude), o.real(V::Drift)));
+            }
+        });
+        (v, at)
+    };
+    let (a, sa) = run(1.0);
+    let (b, sb) = run(10.0);
+    // Differences relative to each signal's scale over the flight (an altitude near the
+    // ground or a drift near zero has no meaningful pointwise relative error).
+    let h_scale = sa.iter().fold(0.0f64, |m, s| m.max(s.1.abs()));
+    let d_scale = sa.iter().fold(0.0f64, |m, s| m.max(s.2.abs()));
+    for ((t1, h1, d1), (t2, h2, d2)) in sa.iter().zip(&sb) {
+        assert_eq!(t1, t2);
+        assert!((h1 - h2).abs() <= 1e-6 * h_scale, "t={t1}: {h1} vs {h2}");
+        assert!((d1 - d2).abs() <= 1e-6 * d_scale, "t={t1}: {d1} vs {d2}");
+    }
+    for id in [V::MaxAltitude, V::LandingTime, V::Drift, V::ImpactVelocity] {
+        let (x, y) = (a.real(id), b.real(id));
+        assert!((x - y).abs() <= 1e-6 * x.abs(), "{id:?}: {x} vs {y}");
+    }
+}
+
+#[test]
+fn jet_thrust_is_small_against_the_weight() {
+    // The paper's assumption 7 neglects the valves' jet thrust; report its largest value.
+    let mut v = Values::from_table(VARIABLES);
+    v.set_integer(V::HolesTop, 1);
+    let mut max_thrust: f64 = 0.0;
+    fly(&mut v, 4000.0, 1.0, |_, o| {
+        max_thrust = max_thrust.max(o.real(V::ValveThrust))
+    });
+    let weight = 1750.0 * 9.8;
+    println!(
+        "largest valve jet thrust {max_thrust:.1} N = {:.2} % of the 1750 kg weight",
+        100.0 * max_thrust / weight
+    );
+    assert!(max_thrust > 0.0 && max_thrust < 0.02 * weight);
+}
