@@ -11,7 +11,15 @@ use std::path::PathBuf;
 
 /// Tag at the start of every serialized FMU state ("AFMU", then the format version).
 pub const STATE_MAGIC: &[u8; 4] = b"AFMU";
-const STATE_VERSION: u32 = 1;
+/// Version 2: an FNV-1a 64 checksum of everything before it ends the state.
+const STATE_VERSION: u32 = 2;
+
+/// FNV-1a, 64 bit: detects every single-byte change (each step is a bijection of the hash).
+fn checksum(data: &[u8]) -> u64 {
+    data.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
 
 /// Result of an FMI call: Err carries the status (the message has been logged).
 pub type FmiResult<T = ()> = Result<T, fmi2Status>;
@@ -471,6 +479,8 @@ impl Instance {
             w.str(s);
         }
         self.model.save(&mut w);
+        let sum = checksum(&w.buf);
+        w.u64(sum);
         w.buf
     }
 
@@ -488,6 +498,19 @@ impl Instance {
                 "state format version {version}, this FMU reads version {STATE_VERSION}"
             )));
         }
+        let body_len = bytes
+            .len()
+            .checked_sub(8)
+            .filter(|&n| n >= 8)
+            .ok_or_else(|| CodecError("truncated: no checksum".into()))?;
+        let (body, sum) = bytes.split_at(body_len);
+        if checksum(body).to_le_bytes() != sum {
+            return Err(CodecError(
+                "checksum mismatch: the state is corrupted or truncated".into(),
+            ));
+        }
+        let mut r = Reader::new(body);
+        r.u64()?; // magic and version, checked above
         let guid = r.str()?;
         if guid != self.guid {
             return Err(CodecError(format!(
