@@ -98,6 +98,13 @@ pub trait Model {
         t_end: f64,
     ) -> Result<StepResult, ModelError>;
 
+    /// Takes inputs set between steps (stepComplete), so outputs that depend on them
+    /// directly are current before the next step. An input that the model's parameters
+    /// make invalid is refused with a message; the FMI layer then restores the old values.
+    fn set_inputs(&mut self, _values: &Values) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// Writes the outputs (and calculated parameters) into `values`.
     fn write_outputs(&self, values: &mut Values);
 

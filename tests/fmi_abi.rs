@@ -1128,39 +1128,68 @@ fn status_functions_answer_last_successful_time_and_terminated() {
 }
 
 #[test]
-fn a_discarded_step_leaves_the_status_functions_answering() {
-    let mut s = Slave::new(MODEL, "discard");
-    s.initialize_with(&[("max_tendon_shortening", Param::Real(0.2))]);
+fn an_input_beyond_a_parameter_limit_is_refused_when_set() {
+    let mut s = Slave::new(MODEL, "limit");
+    s.initialize_with(&[("max_tendon_shortening", Param::Real(0.8))]);
     s.step_until(30.0, 10.0);
     let before = s.snapshot();
-    // In the input's range [0, 0.9], but beyond what the model allows: fmi2Discard.
-    assert_eq!(s.set_real("tendon_shortening", 0.5), fmi2OK);
-    assert_eq!(s.do_step(30.0, 10.0), fmi2Discard);
+    // In the input's range [0, 0.9], but beyond what the retractors allow: refused.
+    assert_eq!(s.set_real("tendon_shortening", 0.85), fmi2Error);
     assert_logged(
         &s.take_log(),
-        fmi2Discard,
+        fmi2Error,
         &[
-            "fmi2DoStep",
-            "tendon_shortening = 0.5",
-            "max_tendon_shortening = 0.2",
+            "fmi2SetReal",
+            "tendon_shortening = 0.85",
+            "max_tendon_shortening = 0.8",
         ],
     );
-    assert_eq!(s.real_status(LAST_SUCCESSFUL_TIME), (fmi2OK, 30.0));
-    assert_eq!(s.boolean_status(TERMINATED), (fmi2OK, FMI2_FALSE));
-    assert_eq!(s.real("time"), 30.0);
-    assert_eq!(
-        s.real("altitude").to_bits(),
-        before.real("altitude").to_bits()
-    );
+    assert_eq!(s.real("tendon_shortening"), 0.0);
+    assert_eq!(s.real("volume").to_bits(), before.real("volume").to_bits());
+    // A valid input is taken at once: the volume responds before the next step. Near the
+    // ground the slack envelope holds 15.0 m3; 70 % shortening makes the unstressed volume
+    // 20.915 - 9.849 * 0.7 = 14.02 m3, so the envelope goes taut and shrinks.
+    let st = s.set_real("tendon_shortening", 0.7);
+    assert_eq!(st, fmi2OK, "{:?}", s.take_log());
+    let (v_now, v_before) = (s.real("volume"), before.real("volume"));
+    assert!(v_now < v_before, "{v_now} vs {v_before}");
+    assert_eq!(s.do_step(30.0, 10.0), fmi2OK);
+}
+
+#[test]
+fn a_terminating_step_leaves_the_status_functions_answering() {
+    // BreakawayAerostat with terminate_on_landing: the landing step ends with fmi2Discard,
+    // fmi2Terminated true and the landing time as the last successful time.
+    let info = &aerostat_fmu::breakaway::fmu::INFO;
+    let mut s = Slave::new(info, "landing");
+    assert_eq!(s.set_boolean("terminate_on_landing", true), fmi2OK);
+    assert_eq!(s.set_string("wind_profile", "none"), fmi2OK);
+    s.initialize(0.0, None);
+    let mut t = 0.0;
+    let mut status = fmi2OK;
+    while t < 5000.0 {
+        status = s.do_step(t, 10.0);
+        if status != fmi2OK {
+            break;
+        }
+        t += 10.0;
+    }
+    assert_eq!(status, fmi2Discard);
+    assert_logged(&s.take_log(), fmi2Discard, &["fmi2DoStep", "terminated"]);
+    let (st, last) = s.real_status(LAST_SUCCESSFUL_TIME);
+    assert_eq!(st, fmi2OK);
+    assert!(last > t && last < t + 10.0, "{last}");
+    assert_eq!(s.real("landing_time"), last);
+    assert_eq!(s.real("time"), last);
+    assert!(s.boolean("landed"));
+    assert_eq!(s.boolean_status(TERMINATED), (fmi2OK, FMI2_TRUE));
     // stepFailed: no more steps, no more sets; terminate or reset.
-    let st = s.do_step(30.0, 10.0);
+    let st = s.do_step(last, 10.0);
     assert_refused(&s, st, "fmi2DoStep", "stepFailed");
-    assert_eq!(s.set_real("tendon_shortening", 0.1), fmi2Error);
+    assert_eq!(s.set_real("wind_east", 1.0), fmi2Error);
     s.assert_error_logged(&["fmi2SetReal", "stepFailed"]);
     assert_eq!(s.terminate(), fmi2OK);
     assert_eq!(s.reset(), fmi2OK);
-    s.initialize(0.0, None);
-    assert_eq!(s.do_step(0.0, 10.0), fmi2OK);
 }
 
 // ---- more lifecycle details -----------------------------------------------------------------

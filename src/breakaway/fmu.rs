@@ -308,6 +308,14 @@ impl Model for Breakaway {
         Ok(())
     }
 
+    fn set_inputs(&mut self, values: &Values) -> Result<(), ModelError> {
+        if let Some(ode) = self.ode.as_mut() {
+            ode.wind_north = values.real(V::WindNorth);
+            ode.wind_east = values.real(V::WindEast);
+        }
+        Ok(())
+    }
+
     fn do_step(
         &mut self,
         ctx: &Context,

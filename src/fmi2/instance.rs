@@ -289,11 +289,15 @@ impl Instance {
                 return self.fail(fmi2Error, format!("fmi2SetReal: {msg}"));
             }
         }
+        let old = (self.state == State::StepComplete).then(|| self.values.clone());
         for (&r, &x) in vr.iter().zip(val) {
             self.values.reals[r as usize] = x;
         }
         self.dirty = true;
-        Ok(())
+        match old {
+            Some(old) => self.inputs_changed("fmi2SetReal", old),
+            None => Ok(()),
+        }
     }
 
     pub fn set_integer(&mut self, vr: &[u32], val: &[i32]) -> FmiResult {
@@ -304,11 +308,15 @@ impl Instance {
                 return self.fail(fmi2Error, format!("fmi2SetInteger: {msg}"));
             }
         }
+        let old = (self.state == State::StepComplete).then(|| self.values.clone());
         for (&r, &x) in vr.iter().zip(val) {
             self.values.integers[r as usize] = x;
         }
         self.dirty = true;
-        Ok(())
+        match old {
+            Some(old) => self.inputs_changed("fmi2SetInteger", old),
+            None => Ok(()),
+        }
     }
 
     pub fn set_boolean(&mut self, vr: &[u32], val: &[bool]) -> FmiResult {
@@ -316,11 +324,15 @@ impl Instance {
             let v = self.var("fmi2SetBoolean", r, Kind::Boolean)?;
             self.check_settable("fmi2SetBoolean", v, r)?;
         }
+        let old = (self.state == State::StepComplete).then(|| self.values.clone());
         for (&r, &x) in vr.iter().zip(val) {
             self.values.booleans[r as usize] = x;
         }
         self.dirty = true;
-        Ok(())
+        match old {
+            Some(old) => self.inputs_changed("fmi2SetBoolean", old),
+            None => Ok(()),
+        }
     }
 
     pub fn set_string(&mut self, vr: &[u32], val: &[String]) -> FmiResult {
@@ -328,11 +340,29 @@ impl Instance {
             let v = self.var("fmi2SetString", r, Kind::String)?;
             self.check_settable("fmi2SetString", v, r)?;
         }
+        let old = (self.state == State::StepComplete).then(|| self.values.clone());
         for (&r, x) in vr.iter().zip(val) {
             self.values.strings[r as usize] = x.clone();
         }
         self.dirty = true;
-        Ok(())
+        match old {
+            Some(old) => self.inputs_changed("fmi2SetString", old),
+            None => Ok(()),
+        }
+    }
+
+    /// After a set in stepComplete: hand the inputs to the model and refresh the outputs;
+    /// if the model refuses them, restore `old` and fail.
+    fn inputs_changed(&mut self, fname: &str, old: Values) -> FmiResult {
+        if self.state != State::StepComplete {
+            return Ok(());
+        }
+        if let Err(e) = self.model.set_inputs(&self.values) {
+            self.values = old;
+            return self.fail(fmi2Error, format!("{fname}: {}", e.message));
+        }
+        self.model.write_outputs(&mut self.values);
+        self.check_outputs_finite(fname)
     }
 
     fn check_outputs_finite(&self, fname: &str) -> FmiResult {

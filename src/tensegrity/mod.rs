@@ -512,6 +512,17 @@ impl Tensegrity {
         }
     }
 
+    /// A shortening beyond what the retractors can apply is refused (not clamped).
+    fn check_shortening(&self, eps: f64) -> Result<(), ModelError> {
+        if eps > self.p.eps_max {
+            return Err(ModelError::error(format!(
+                "tendon_shortening = {eps} exceeds max_tendon_shortening = {} (valid range [0, {}])",
+                self.p.eps_max, self.p.eps_max
+            )));
+        }
+        Ok(())
+    }
+
     fn configure_solver(&mut self, ctx: &Context) {
         let rtol = ctx.tolerance.unwrap_or(DEFAULT_RTOL);
         let mut solver = Dopri5::new(N, rtol, 1e-12);
@@ -556,6 +567,7 @@ impl Model for Tensegrity {
         ];
         self.rate = values.real(V::HeliumTransferRate);
         self.eps = values.real(V::TendonShortening);
+        self.check_shortening(self.eps)?;
         if inflate {
             self.mode = Mode::Tethered;
             if self.p.target_helium == 0.0 {
@@ -569,6 +581,14 @@ impl Model for Tensegrity {
         Ok(())
     }
 
+    fn set_inputs(&mut self, values: &Values) -> Result<(), ModelError> {
+        let eps = values.real(V::TendonShortening);
+        self.check_shortening(eps)?;
+        self.rate = values.real(V::HeliumTransferRate);
+        self.eps = eps;
+        Ok(())
+    }
+
     fn do_step(
         &mut self,
         ctx: &Context,
@@ -578,12 +598,8 @@ impl Model for Tensegrity {
     ) -> Result<StepResult, ModelError> {
         let rate = values.real(V::HeliumTransferRate);
         let eps = values.real(V::TendonShortening);
-        if eps > self.p.eps_max {
-            return Err(ModelError::discard(format!(
-                "tendon_shortening = {eps} exceeds max_tendon_shortening = {}",
-                self.p.eps_max
-            )));
-        }
+        self.check_shortening(eps)
+            .map_err(|e| ModelError::discard(e.message))?;
         self.rate = rate;
         self.eps = eps;
         let (y_backup, mode_backup) = (self.y, self.mode);
