@@ -17,3 +17,8 @@ def fmu_path(model_identifier: str) -> str:
 @pytest.fixture(scope="session")
 def tensegrity_fmu() -> str:
     return fmu_path("TensegrityAerostat")
+
+
+@pytest.fixture(scope="session")
+def breakaway_fmu() -> str:
+    return fmu_path("BreakawayAerostat")
