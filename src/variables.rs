@@ -254,6 +254,19 @@ impl Var {
         v.unit(unit)
     }
 
+    /// A discrete Boolean input (FMI 2.0: only Real variables can be continuous).
+    pub const fn boolean_input(name: &'static str, start: bool, description: &'static str) -> Var {
+        let mut v = Var::base(
+            name,
+            Kind::Boolean,
+            Causality::Input,
+            Variability::Discrete,
+            description,
+        );
+        v.start = Start::Boolean(start);
+        v
+    }
+
     /// A continuous Real output, calculated by the model.
     pub const fn real_output(
         name: &'static str,

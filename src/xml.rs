@@ -43,6 +43,11 @@ pub const UNITS: &[UnitDef] = &[
         display: &[("km/h", 3.6)],
     },
     UnitDef {
+        name: "1/s",
+        base: [0, 0, -1, 0, 0, 0, 0, 0],
+        display: &[("%/s", 100.0)],
+    },
+    UnitDef {
         name: "m/s2",
         base: [0, 1, -2, 0, 0, 0, 0, 0],
         display: &[],
