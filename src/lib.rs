@@ -7,6 +7,7 @@ pub mod atmosphere;
 pub mod codec;
 pub mod fmi2;
 pub mod integrator;
+pub mod mission;
 pub mod model;
 pub mod models;
 pub mod tensegrity;

@@ -7,8 +7,8 @@
 use crate::model::ModelInfo;
 
 /// Every model, in the order fmu-build packages them.
-pub fn all() -> [&'static ModelInfo; 1] {
-    [&crate::tensegrity::INFO]
+pub fn all() -> [&'static ModelInfo; 2] {
+    [&crate::tensegrity::INFO, &crate::mission::INFO]
 }
 
 pub fn find_by_guid(guid: &str) -> Option<&'static ModelInfo> {
