@@ -705,3 +705,211 @@ impl Model for Mission {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atmosphere::glenn;
+
+    fn defaults() -> Config {
+        Config::from_values(&Values::from_table(VARIABLES)).unwrap()
+    }
+
+    /// A controller put directly into `stage` at t = 0.
+    fn in_stage(cfg: Config, stage: Stage) -> Mission {
+        let mut m = Mission::new(cfg, 0.0);
+        m.stage = stage;
+        m
+    }
+
+    /// Inputs of an aerostat at rest at `h` with `m_he` in the chambers, the rest of the
+    /// paper's 2.537 kg in the tank.
+    fn at(h: f64, m_he: f64) -> Inputs {
+        Inputs {
+            released: true,
+            altitude: h,
+            velocity: 0.0,
+            helium: m_he,
+            tank: 2.537 - m_he,
+            volume: 20.0,
+        }
+    }
+
+    #[test]
+    fn slack_neutral_helium_is_m_t_r_air_over_r_he() {
+        // physics.md §2: below V0, rho_a V = m_h R_He/R_air; NASA Glenn's density uses
+        // R_air = 286.9 J/(kg K). Neutral helium for m_t = 17.709 kg (Table 1):
+        // 17.709 * 286.9 / 2079.3 = 2.44347 kg, at any slack altitude.
+        let c = defaults();
+        for h in [0.0, 2000.0, 3000.0] {
+            let m = helium_for_lift(&c.plant, h, 2.537, 0.0, 0.0);
+            assert!((m - 2.44347).abs() < 2e-5, "h = {h}: {m}");
+        }
+    }
+
+    #[test]
+    fn inflation_mass_for_5_km_matches_table_1() {
+        // Table 1: m_h(h2) = 2.537 kg for the pre-design 5.0 km. (The plant floats 2.537 kg
+        // at 4986 m, so a little more is needed for 5000 m.)
+        let c = defaults();
+        let m = inflation_helium_mass(&c.plant, 5000.0);
+        assert!((m - 2.537).abs() < 0.005, "{m}");
+        assert!(static_lift(&c.plant, 5000.0, m, 0.0, 0.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn helium_for_the_lower_altitude_matches_table_1() {
+        // Table 1: m_h(h1) = 2.442 kg at h1 = 3724 m (helium moved to the tank stays on
+        // board, m_t = 17.709 kg).
+        let c = defaults();
+        let m = helium_for_lift(&c.plant, 3724.0, 2.537, 0.0, 0.0);
+        assert!((m - 2.442).abs() < 0.005, "{m}");
+    }
+
+    #[test]
+    fn shortening_for_the_service_altitude_follows_eq_23() {
+        // Sect. 4.3, Eq. 23: V_s = m_t / rho_a(h_s). With the slack-neutral helium the
+        // envelope just reaches V_ref = V_s, so eps = (V0 - V_s)/slope; at h_s = 1978 m this
+        // is the paper's 34.4 % (the slope was calibrated on it; Table 2: V_s = 17.527 m3).
+        let c = defaults();
+        let (_, _, rho) = glenn(1978.0);
+        let v_s = 17.709 / rho;
+        let by_hand = (20.915 - v_s) / crate::tensegrity::DEFAULT_TENDON_VOLUME_SLOPE;
+        let m0 = 2.44347 + 1e-6;
+        let e = shortening_for_lift(&c.plant, 1978.0, m0, 2.537 - m0, 0.4, 0.0);
+        assert!((e - by_hand).abs() < 1e-3, "{e} vs {by_hand}");
+        assert!((e - 0.344).abs() < 2e-3, "{e}");
+    }
+
+    #[test]
+    fn inflation_waits_for_the_release() {
+        let mut m = Mission::new(defaults(), 0.0);
+        let mut x = at(0.0, 1.0);
+        x.released = false;
+        assert!(m.update(&x, 10.0, 10.0).is_empty());
+        assert_eq!(m.stage(), Stage::Inflation);
+        assert_eq!(m.outputs().rate, 0.0);
+        x.released = true;
+        assert_eq!(m.update(&x, 20.0, 10.0), vec![Stage::Ascent]);
+    }
+
+    #[test]
+    fn ascent_ends_within_the_ascent_band() {
+        // Default ascent_arrival_band 50 m: 4949 m is still ascent, 4951 m is arrival.
+        let mut m = in_stage(defaults(), Stage::Ascent);
+        let mut x = at(4949.0, 2.537);
+        x.velocity = 0.2;
+        m.update(&x, 10.0, 10.0);
+        assert_eq!(m.stage(), Stage::Ascent);
+        x.altitude = 4951.0;
+        m.update(&x, 20.0, 10.0);
+        assert_eq!(m.stage(), Stage::UpperHold);
+    }
+
+    #[test]
+    fn holds_end_on_their_timers() {
+        // upper 900 s, lower 900 s, service 3600 s (the defaults, Sect. 4.1's 1/4, 1/4, 1 h).
+        for (stage, h, hold) in [
+            (Stage::UpperHold, 5000.0, 900.0),
+            (Stage::LowerHold, 3700.0, 900.0),
+            (Stage::ServiceHold, 2000.0, 3600.0),
+        ] {
+            let mut m = in_stage(defaults(), stage);
+            let x = at(h, 2.44);
+            m.update(&x, hold - 10.0, 10.0);
+            assert_eq!(m.stage(), stage);
+            m.update(&x, hold, 10.0);
+            assert_eq!(m.stage(), stage.next(), "{stage:?}");
+            assert_eq!(m.stage_start, hold);
+        }
+    }
+
+    #[test]
+    fn above_the_lower_target_the_compressor_runs_within_its_limit() {
+        // Stage 4, 1300 m above h1 with the upper-altitude helium: helium goes into the
+        // tank (negative rate), at most max_transfer_rate = 1e-4 kg/s.
+        let mut m = in_stage(defaults(), Stage::LowerDescent);
+        m.update(&at(5000.0, 2.537), 10.0, 10.0);
+        let o = *m.outputs();
+        assert_eq!(m.stage(), Stage::LowerDescent);
+        assert!(o.rate < 0.0 && o.rate >= -1e-4, "{}", o.rate);
+        assert_eq!(o.rate, -1e-4); // far off: saturated
+        assert_eq!(o.v_ref, -0.5); // max_vertical_speed
+                                   // Arrival: within arrival_band (10 m) of 3700 m.
+        m.update(&at(3709.0, 2.4435), 20.0, 10.0);
+        assert_eq!(m.stage(), Stage::LowerHold);
+    }
+
+    #[test]
+    fn below_the_target_helium_is_released() {
+        let mut m = in_stage(defaults(), Stage::LowerHold);
+        m.update(&at(3600.0, 2.4435), 10.0, 10.0);
+        assert!(m.outputs().rate > 0.0);
+    }
+
+    #[test]
+    fn at_rest_on_target_with_the_neutral_helium_nothing_moves() {
+        // Dead bands: 2 m of altitude, 0.05 g of helium.
+        let mut m = in_stage(defaults(), Stage::ServiceHold);
+        m.update(&at(2001.0, 2.44347), 10.0, 10.0);
+        assert_eq!(m.outputs().rate, 0.0);
+        assert!((m.outputs().target_helium - 2.44347).abs() < 5e-5);
+    }
+
+    #[test]
+    fn variant_2_shortens_the_tendons_at_the_rate_limit() {
+        // Stage 6 at h1 with neutral helium: the tendons shorten by at most
+        // max_tendon_rate * dt = 5e-4 * 10 = 5e-3 per step.
+        let mut cfg = defaults();
+        cfg.variant = 2;
+        let mut m = in_stage(cfg, Stage::ServiceDescent);
+        let x = at(3700.0, 2.4455);
+        m.update(&x, 10.0, 10.0);
+        let e1 = m.outputs().eps;
+        assert!(e1 > 0.0 && e1 <= 5e-3 + 1e-15, "{e1}");
+        m.update(&x, 20.0, 10.0);
+        assert!(m.outputs().eps - e1 <= 5e-3 + 1e-15);
+        assert!(m.outputs().target_eps > m.outputs().eps);
+    }
+
+    #[test]
+    fn landing_ends_at_the_ground() {
+        let mut m = in_stage(defaults(), Stage::Landing);
+        let mut x = at(100.0, 2.44);
+        x.velocity = -0.7;
+        m.update(&x, 10.0, 10.0);
+        assert_eq!(m.stage(), Stage::Landing);
+        assert_eq!(m.outputs().v_ref, -0.7); // landing_speed
+        x.altitude = 0.0;
+        m.update(&x, 20.0, 10.0);
+        assert_eq!(m.stage(), Stage::Landed);
+        assert_eq!(m.outputs().rate, 0.0);
+    }
+
+    #[test]
+    fn altitudes_out_of_order_are_refused_by_name() {
+        let mut v = Values::from_table(VARIABLES);
+        v.set_real(V::LowerAltitude, 6000.0);
+        let e = Config::from_values(&v).unwrap_err();
+        assert!(e.message.contains("lower_altitude = 6000"), "{}", e.message);
+    }
+
+    #[test]
+    fn save_and_load_restore_the_controller() {
+        let values = Values::from_table(VARIABLES);
+        let mut m = in_stage(defaults(), Stage::LowerDescent);
+        m.update(&at(4500.0, 2.5), 1234.0, 10.0);
+        let mut w = Writer::new();
+        m.save(&mut w);
+        let bytes = w.buf;
+        let mut n = Mission::default();
+        let mut r = Reader::new(&bytes);
+        n.load(&mut r, &values).unwrap();
+        r.finish().unwrap();
+        assert_eq!(n.stage, m.stage);
+        assert_eq!(n.stage_start, m.stage_start);
+        assert_eq!(n.now, m.now);
+        assert_eq!(n.out, m.out);
+        assert_eq!(n.inflation_helium, m.inflation_helium);
+    }
+}
