@@ -8,6 +8,7 @@ pub mod breakaway;
 pub mod codec;
 pub mod fmi2;
 pub mod integrator;
+pub mod mission;
 pub mod model;
 pub mod models;
 pub mod tensegrity;
