@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{a9e80654-2b6c-d343-7a87-4925e17f75ba}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{5ae029c7-70b5-4052-4c69-21590c09be3f}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BreakawayAerostat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -168,7 +168,7 @@
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="hole_diameter" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="Diameter of one hole (not in the paper: calibrated on Table 3, configurations 1-2)">
-      <Real unit="m" min="0.0" max="10.0" start="0.265"/>
+      <Real unit="m" min="0.0" max="10.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="hole_x_from_nose" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="Station of the holes from the nose (the paper&apos;s figures: mid-hull)">
@@ -188,7 +188,7 @@
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="hull_superpressure" valueReference="31" causality="parameter" variability="fixed" initial="exact" description="Superpressure the ballonet keeps at the hull bottom during the ascent (calibrated)">
-      <Real unit="Pa" min="0.0" max="10000.0" start="10.0"/>
+      <Real unit="Pa" min="0.0" max="10000.0" start="30.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="ballonet_max_fraction" valueReference="32" causality="parameter" variability="fixed" initial="exact" description="Largest fraction of the hull the ballonet can fill; below (1 - this) of the hull in helium the hull goes slack">
@@ -196,7 +196,7 @@
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="descent_drag_area" valueReference="33" causality="parameter" variability="fixed" initial="exact" description="Drag area C_D*S of the flaccid hull in the point-mass descent (calibrated)">
-      <Real unit="m2" min="0.01" max="100000.0" start="105.0"/>
+      <Real unit="m2" min="0.01" max="100000.0" start="110.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="descent_added_mass_factor" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="Added mass of the point-mass descent as a fraction of the displaced air">
@@ -211,8 +211,8 @@
       <Real unit="1" min="0.0" max="10.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="fin_efficiency" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="Fin efficiency eta_f with hull interference (Jones &amp; DeLaurier: 0.3-0.6)">
-      <Real unit="1" min="0.0" max="1.0" start="0.4"/>
+    <ScalarVariable name="fin_efficiency" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="Fin efficiency eta_f with hull interference (Jones &amp; DeLaurier: 0.3-0.6; 0.45 calibrated on Table 3, configurations 1-2)">
+      <Real unit="1" min="0.0" max="1.0" start="0.45"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="crossflow_drag_coefficient" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="Cross-flow drag coefficient C_dn of a cylinder (Jorgensen, subcritical)">
@@ -227,8 +227,8 @@
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="wind_profile" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Wind: none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps">
-      <String start="mumbai_winter"/>
+    <ScalarVariable name="wind_profile" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Wind (default mumbai_spring: the season is not stated by the paper and was chosen on Table 3, configurations 1-2): none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps">
+      <String start="mumbai_spring"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="descent_model" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="Descent model after the apex: 1 point mass (the paper&apos;s), 2 6-DOF">

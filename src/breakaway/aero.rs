@@ -64,7 +64,11 @@ pub struct AeroParams {
     pub fin_lift_slope: f64,
     /// Hull potential-flow efficiency η_k. Default 1.0 (Jones & DeLaurier 1983).
     pub eta_k: f64,
-    /// Fin efficiency η_f (hull interference). Default 0.4 (Jones & DeLaurier range 0.3–0.6).
+    /// Fin efficiency η_f (hull interference). Default 0.45, inside Jones & DeLaurier's
+    /// range 0.3–0.6, calibrated on Table 3's configurations 1 and 2: it sets the ascent
+    /// attitude (a level glide at low η_f, a nose-up climb at η_f ≥ 0.5), hence the climb
+    /// rate (the time to descend) and the holes' heights (the contrast in maximum altitude
+    /// between the two configurations).
     pub eta_f: f64,
     /// Fin zero-lift drag coefficient on each fin's exposed area. Default 0.008 (0.006–0.01,
     /// flat-plate skin friction at Re ≈ 10⁷ with form factor).
@@ -91,7 +95,7 @@ impl Default for AeroParams {
             c_dh0: 0.025,
             fin_lift_slope: 2.0,
             eta_k: 1.0,
-            eta_f: 0.4,
+            eta_f: 0.45,
             c_df0: 0.008,
             c_dc: 0.32,
             c_dcf: 1.0,
@@ -355,7 +359,8 @@ mod tests {
         // hand: −q [2 (k2 − k1) I1 S_h + a η_f 2 S_i].
         let (m, h, k) = model(None, true);
         let q = 0.5 * 1.1 * 100.0;
-        let slope = -q * (2.0 * (k.k2 - k.k1) * h.i1 * h.s_h + 2.0 * 0.4 * 2.0 * 118.0);
+        let eta_f = AeroParams::default().eta_f;
+        let slope = -q * (2.0 * (k.k2 - k.k1) * h.i1 * h.s_h + 2.0 * eta_f * 2.0 * 118.0);
         let a = 1e-4;
         let z = m.wrench(1.1, &at(a, 10.0), &Vector3::zeros()).force.z;
         assert!(

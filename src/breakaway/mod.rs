@@ -13,14 +13,20 @@
 //! * [`dynamics`]: the ODE (state layout, phases, events, outputs);
 //! * [`simulate`]: breakage-to-touchdown run with the crate's DOPRI5 integrator.
 //!
-//! # Calibration (examples/breakaway_calibration.rs)
-//! Calibrated on Table 3's configurations 1 and 2 only, with the HWM-93 Mumbai winter
-//! profile: `hole_diameter` 0.265 m and `hull_superpressure` 10 Pa by a grid search on the
-//! two maximum altitudes, then `descent_drag_area` 105 m² on configuration 1's terminal
-//! velocity. Result (winter): config 1: 5707 m (paper 5664), 1679 s (1497), 4.90 m/s (4.9);
-//! config 2: 4130 m (4194), 899 s (911), 9.4 m/s (6.1). Drift depends on the season, which
-//! the paper does not state. The results are sensitive to the fin efficiency η_f (ascent
-//! attitude sets the holes' heights); see the example `breakaway_scan`.
+//! # Calibration (examples/breakaway_calibration.rs, through the FMU's `Model`)
+//! Calibrated on Table 3's configurations 1 and 2 only (3–8 are held out), reading "time
+//! to descend" as breakage → ground contact: from the apex it would need a mean descent
+//! rate (5664 m/1497 s = 3.8 m/s, 4194 m/911 s = 4.6 m/s) below the terminal velocity at
+//! the ground (4.9, 6.1 m/s), impossible for a constant net weight and drag area since the
+//! fall is faster in thinner air. Values: `hole_diameter` 0.25 m (C_d 0.6),
+//! `hull_superpressure` 30 Pa, `fin_efficiency` η_f 0.45, `descent_drag_area` 110 m² and
+//! the HWM-93 Mumbai *spring* profile (the paper does not name its season: choosing it on
+//! configurations 1–2 is part of the calibration). Result: config 1: 5567 m (paper 5664),
+//! 1480 s (1497), drift 4280 m (3977), 4.86 m/s (4.9); config 2: 4568 m (4194), 907 s
+//! (911), drift 2951 m (3451), 9.1 m/s (6.1). Still short: configuration 2's drift
+//! (−15 %) and, above all, its terminal velocity (+50 %): the top hole vents about 60 kg
+//! in the descent, and 6.1 m/s needs less than ~15 kg, which no flaccid-head geometry
+//! gives (the flow goes as √head, so it would need a head ~16 times smaller).
 
 pub mod added_mass;
 pub mod aero;

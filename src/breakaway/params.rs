@@ -95,9 +95,12 @@ pub struct BreakawayParams {
     pub holes_bottom: u32,
     /// Number of holes on the hull top.
     pub holes_top: u32,
-    /// Hole (valve) diameter (m); not given by the paper. Default 0.265 m, calibrated
-    /// (`examples/breakaway_calibration.rs grid`) jointly with `hull_superpressure` on the
-    /// maximum altitudes of Table 3's configurations 1 and 2 (5664 m, 4194 m).
+    /// Hole (valve) diameter (m); not given by the paper. Default 0.25 m, calibrated
+    /// (`examples/breakaway_calibration.rs scan`) jointly with `hull_superpressure`,
+    /// `aero.eta_f`, `descent_drag_area` and the wind season on the four metrics of
+    /// Table 3's configurations 1 and 2. Only the product C_d·A is identified by the data;
+    /// C_d is kept at the sharp-orifice 0.6, so this is the diameter for that C_d
+    /// (0.24 m with C_d = 0.65 gives the same flights within 0.2 %).
     pub hole_diameter: f64,
     /// Station of all holes from the nose (m); the paper's figures put them near mid-hull,
     /// default: the centre of volume.
@@ -110,9 +113,12 @@ pub struct BreakawayParams {
     /// Time for a valve to open fully (s), assumption 5.
     pub valve_opening_time: f64,
     /// Minimum superpressure the ballonet keeps at the hull's lowest point (Pa). Default
-    /// 10 Pa, calibrated with `hole_diameter` (see there): the contrast between
-    /// configurations 1 and 2 needs a small bottom superpressure, so that venting is driven
-    /// mostly by the helium's hydrostatic head.
+    /// 30 Pa, calibrated with `hole_diameter` (see there). Basis: the contrast between
+    /// configurations 1 and 2 (one top hole lowers the apex by 1470 m) needs venting
+    /// driven mostly by the helium's hydrostatic head (≈ 115 Pa across the 13 m hull), so
+    /// the ballonet setting must be a few tens of Pa, not the 200–400 Pa of an operating
+    /// aerostat's pressure regulator; with the helium head the top hole then sees
+    /// √(145/30) ≈ 2.2 times the bottom holes' flow.
     pub hull_superpressure: f64,
     /// Largest fraction of the hull the ballonet can fill; below the helium volume
     /// (1 − this)·V the hull goes slack. 1 = the ballonet can always keep the hull taut.
@@ -120,8 +126,9 @@ pub struct BreakawayParams {
     /// Descent model after the apex.
     pub descent_model: DescentModel,
     /// Point-mass descent drag area C_D·S (m²) of the flaccid, parachute-like hull. Default
-    /// 105 m², calibrated on configuration 1's terminal velocity (4.9 m/s) after the two
-    /// hole parameters (C_D ≈ 0.27 on the 396 m² lateral area).
+    /// 110 m², calibrated on configuration 1's terminal velocity (4.9 m/s) and time to
+    /// descend (C_D ≈ 0.28 on the 396 m² lateral area, between a streamlined hull and a
+    /// broadside cylinder, as for a partly collapsed envelope).
     pub descent_drag_area: f64,
     /// Point-mass descent added mass as a fraction of the displaced air of the gas volume
     /// (0.5 = sphere, Lamb §92; 0 switches it off).
@@ -169,15 +176,15 @@ impl Default for BreakawayParams {
             ground_altitude: 0.0,
             holes_bottom: 5,
             holes_top: 0,
-            hole_diameter: 0.265,
+            hole_diameter: 0.25,
             hole_x_from_nose: 19.78,
             hole_discharge_coefficient: 0.6,
             detection_delay: 10.0,
             valve_opening_time: 5.0,
-            hull_superpressure: 10.0,
+            hull_superpressure: 30.0,
             ballonet_max_fraction: 1.0,
             descent_model: DescentModel::PointMass,
-            descent_drag_area: 105.0,
+            descent_drag_area: 110.0,
             descent_added_mass_factor: 0.5,
             inertia_coefficients: [0.0733, 0.3837, 0.3837],
             include_jet_thrust: false,

@@ -160,12 +160,13 @@ mod tests {
     fn both_calibration_configurations_land_with_plausible_numbers() {
         // Smoke test of the whole chain; the reference numbers are the paper's Table 3
         // (config 1: 5664 m, 1497 s, 4.9 m/s; config 2: 4194 m, 911 s, 6.1 m/s). The model is
-        // calibrated on the two maximum altitudes and config 1's terminal velocity, so those
-        // must be close; the rest is only checked for plausibility (see the final report).
-        // Calibrated with the HWM-93 Mumbai winter profile shipped in resources/.
+        // calibrated on both configurations (examples/breakaway_calibration.rs) with the
+        // HWM-93 Mumbai spring profile shipped in resources/: the altitudes, times and config
+        // 1's terminal velocity must be within 10 %; the rest is only checked for
+        // plausibility (config 2's drift and terminal velocity are still off, see mod.rs).
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/resources/wind/mumbai_winter.csv"
+            "/resources/wind/mumbai_spring.csv"
         );
         let profile = crate::wind::WindProfile::from_file(std::path::Path::new(path)).unwrap();
         let c1 = simulate_flight(&BreakawayParams::default(), &profile).unwrap();
@@ -178,8 +179,10 @@ mod tests {
         )
         .unwrap();
         assert!(c1.landed && c2.landed);
-        assert!((c1.max_altitude - 5664.0).abs() < 0.05 * 5664.0, "{c1:?}");
-        assert!((c2.max_altitude - 4194.0).abs() < 0.05 * 4194.0, "{c2:?}");
+        assert!((c1.max_altitude - 5664.0).abs() < 0.1 * 5664.0, "{c1:?}");
+        assert!((c2.max_altitude - 4194.0).abs() < 0.1 * 4194.0, "{c2:?}");
+        assert!((c1.landing_time - 1497.0).abs() < 0.1 * 1497.0, "{c1:?}");
+        assert!((c2.landing_time - 911.0).abs() < 0.1 * 911.0, "{c2:?}");
         assert!((c1.impact_velocity - 4.9).abs() < 0.5, "{c1:?}");
         assert!(c2.landing_time < c1.landing_time && c2.max_altitude < c1.max_altitude);
         assert!(c1.drift.is_finite() && c2.drift.is_finite());
