@@ -299,7 +299,7 @@ impl BreakawayOde {
                 let rho_he = if v_he > 0.0 { m_he / v_he } else { 0.0 };
                 let head = flaccid_column_height(v_he, p.envelope_volume, p.hull_diameter);
                 let dp_top = pressure_difference(0.0, rho, rho_he, g, head);
-                let mdot_1 = orifice_mass_flow(cd, area, rho_he, dp_top);
+                let mdot_1 = orifice_mass_flow(cd * p.descent_vent_factor, area, rho_he, dp_top);
                 let mdot = mdot_1 * p.holes_top as f64;
                 let v = Vector3::new(y[7], y[8], y[9]);
                 let vr = v - w_ned;
@@ -398,7 +398,8 @@ impl BreakawayOde {
                             flaccid_column_height(v_he, p.envelope_volume, p.hull_diameter),
                         )
                     };
-                    let m1 = orifice_mass_flow(cd, area, rho_he, dp);
+                    let cd_hole = if taut { cd } else { cd * p.descent_vent_factor };
+                    let m1 = orifice_mass_flow(cd_hole, area, rho_he, dp);
                     let t1 = jet_thrust(m1, rho_he, dp);
                     mdot += m1 * n as f64;
                     thrust_sum += t1 * n as f64;

@@ -133,6 +133,13 @@ pub struct BreakawayParams {
     /// Point-mass descent added mass as a fraction of the displaced air of the gas volume
     /// (0.5 = sphere, Lamb §92; 0 switches it off).
     pub descent_added_mass_factor: f64,
+    /// Discharge of the top holes on the flaccid descending hull, as a fraction of their
+    /// discharge on the taut hull. The paper's assumption 4 says only that top holes keep
+    /// venting; on a slack envelope the fabric around a valve folds and partly covers it,
+    /// and the gas bubble under it is shallow and shifts. No source gives the factor: it is
+    /// calibrated on configuration 2's terminal velocity (the only Table 3 datum that
+    /// depends on it), see the README.
+    pub descent_vent_factor: f64,
     /// Inertia coefficients c such that I_CG,ii = c_i · m_total · V^(2/3) (assumption 6).
     /// Defaults from a uniform solid ellipsoid 40 m × 13 m: I_xx = m·2b²/5, I_yy = m(a²+b²)/5,
     /// divided by 3500^(2/3) = 230.5 m²: 0.0733 and 0.3837. The paper gives no inertia.
@@ -186,6 +193,7 @@ impl Default for BreakawayParams {
             descent_model: DescentModel::PointMass,
             descent_drag_area: 110.0,
             descent_added_mass_factor: 0.5,
+            descent_vent_factor: 0.25,
             inertia_coefficients: [0.0733, 0.3837, 0.3837],
             include_jet_thrust: false,
             aero: AeroParams::default(),
@@ -243,6 +251,7 @@ impl BreakawayParams {
             ("hull_superpressure", self.hull_superpressure),
             ("attached_tether_length", self.attached_tether_length),
             ("descent_added_mass_factor", self.descent_added_mass_factor),
+            ("descent_vent_factor", self.descent_vent_factor),
         ];
         for (n, v) in nonneg {
             if !(v.is_finite() && v >= 0.0) {
