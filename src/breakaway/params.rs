@@ -193,7 +193,7 @@ impl Default for BreakawayParams {
             descent_model: DescentModel::PointMass,
             descent_drag_area: 110.0,
             descent_added_mass_factor: 0.5,
-            descent_vent_factor: 0.25,
+            descent_vent_factor: 1.0,
             inertia_coefficients: [0.0733, 0.3837, 0.3837],
             include_jet_thrust: false,
             aero: AeroParams::default(),
