@@ -2,8 +2,8 @@
 serially or on a Dask cluster (a local one by default, or an existing scheduler).
 
 Used by examples/breakaway_monte_carlo.py, examples/valve_design_sweep.py and the tests.
-Workers receive the FMU itself (scattered once), so a remote cluster needs no shared disk;
-this module is shipped to the workers with `Client.upload_file`.
+Workers receive the FMU itself (scattered once), so a remote cluster needs no shared disk,
+and this module's functions are pickled by value, so workers need no copy of it.
 """
 from __future__ import annotations
 
@@ -80,9 +80,13 @@ def run_dask(blob: FmuBlob, inputs: list[dict], scheduler: str | None = None, wo
              progress: bool = True) -> list[dict]:
     """Runs the flights on Dask: an existing scheduler at `scheduler`, or a local cluster of
     `workers` single-threaded processes. Results come back in the order of `inputs`."""
+    import sys
+
+    import cloudpickle
     from dask.distributed import Client, LocalCluster, as_completed
     from tqdm import tqdm
 
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
     cluster = None
     if scheduler is None:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
@@ -91,11 +95,8 @@ def run_dask(blob: FmuBlob, inputs: list[dict], scheduler: str | None = None, wo
     else:
         client = Client(scheduler)
     try:
-        client.upload_file(__file__)
-        import flights as shipped  # the module the workers import
-
         remote_blob = client.scatter(blob, broadcast=True)
-        futures = client.map(shipped.flight, [remote_blob] * len(inputs), inputs, pure=False)
+        futures = client.map(flight, [remote_blob] * len(inputs), inputs, pure=False)
         index = {f.key: i for i, f in enumerate(futures)}
         results: list[dict | None] = [None] * len(inputs)
         for fut in tqdm(as_completed(futures), total=len(futures), disable=not progress, desc="flights"):
