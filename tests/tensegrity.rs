@@ -151,3 +151,52 @@ fn ground_inflation_fills_the_chambers_then_releases() {
     assert!((v.real(V::HeliumMass) - 2.537).abs() < 1e-6);
     assert!(v.real(V::Altitude) > 1000.0);
 }
+
+#[test]
+fn inflation_from_an_empty_bottle_leaves_the_aerostat_on_the_ground() {
+    // A bottle at 0 Pa delivers nothing: the valve closes at once (its overpressure is below
+    // ground_tank_final_overpressure), the aerostat is released with no helium and, far
+    // heavier than air, stays on the ground. Nothing is non-finite.
+    let mut v = defaults();
+    v.set_boolean(V::InflateFromGroundTank, true);
+    v.set_real(V::GroundTankPressure, 0.0);
+    run(&mut v, 3600.0, 60.0, |_, o| {
+        assert!(o.reals.iter().all(|x| x.is_finite()));
+        true
+    });
+    assert!(v.boolean(V::Released) && v.boolean(V::OnGround));
+    assert_eq!(v.real(V::HeliumMass), 0.0);
+    assert_eq!(v.real(V::Altitude), 0.0);
+}
+
+#[test]
+fn a_half_empty_bottle_releases_what_it_could_deliver() {
+    // 100 bar holds p V/(R T) = 1e7 · 0.051/(2079.3 · 288.14) = 0.851 kg; the valve closes at
+    // 0.5 bar over the chambers, so about 0.851 − 1.51e5 · 0.051/(2079.3 · 288.14) = 0.838 kg
+    // reach the chambers: too little to lift 15.2 kg.
+    let mut v = defaults();
+    v.set_boolean(V::InflateFromGroundTank, true);
+    v.set_real(V::GroundTankPressure, 1.0e7);
+    run(&mut v, 4.0 * 3600.0, 60.0, |_, _| true);
+    let m = v.real(V::HeliumMass);
+    assert!((m - 0.838).abs() < 0.003, "{m}");
+    assert!(v.boolean(V::OnGround));
+}
+
+#[test]
+fn landing_on_ground_above_sea_level() {
+    // Ground at 1500 m: start there with too little helium to float (1.5 kg); it stays put.
+    // With 2.537 kg it climbs to the same equilibrium as from sea level (the ground does not
+    // change the atmosphere).
+    let mut v = defaults();
+    v.set_real(V::GroundAltitude, 1500.0);
+    v.set_real(V::InitialAltitude, 1500.0);
+    v.set_real(V::InitialHeliumMass, 1.5);
+    run(&mut v, 600.0, 60.0, |_, _| true);
+    assert_eq!(v.real(V::Altitude), 1500.0);
+    let mut w = defaults();
+    w.set_real(V::GroundAltitude, 1500.0);
+    w.set_real(V::InitialAltitude, 1500.0);
+    run(&mut w, 6.0 * 3600.0, 60.0, |_, _| true);
+    assert!((4985.0..=5010.0).contains(&w.real(V::Altitude)));
+}

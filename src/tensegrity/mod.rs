@@ -570,7 +570,17 @@ impl Model for Tensegrity {
         self.check_shortening(self.eps)?;
         if inflate {
             self.mode = Mode::Tethered;
+            let f = self.forces();
+            let bottle_overpressure =
+                m_bottle * self.p.r_he * self.bottle_temperature / self.p.v_bottle - f.pressure;
             if self.p.target_helium == 0.0 {
+                self.release(ctx, start_time);
+            } else if bottle_overpressure <= self.p.dp_final {
+                ctx.logger.warning(&format!(
+                    "the ground bottle (ground_tank_pressure = {} Pa) is not above the chambers by ground_tank_final_overpressure = {} Pa: nothing to inflate with",
+                    values.real(V::GroundTankPressure),
+                    self.p.dp_final
+                ));
                 self.release(ctx, start_time);
             }
         } else if h0 > self.p.h_ground {
