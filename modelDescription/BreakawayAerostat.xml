@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{3cad5dfc-cba4-1a15-d3a9-7b1373525710}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{33930ef8-fae0-4805-839e-0ea96fde6fbe}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BreakawayAerostat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -203,8 +203,8 @@
       <Real unit="1" min="0.0" max="10.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="descent_vent_factor" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="Discharge of the top holes on the flaccid descending hull relative to the taut hull (calibrated on configuration 2)">
-      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+    <ScalarVariable name="descent_vent_factor" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="Discharge of the top holes on the flaccid descending hull relative to the taut hull (slack fabric folding over the valve); default 0.25 calibrated on Table 3 configuration 2 (terminal velocity vs time to descend)">
+      <Real unit="1" min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="hull_drag_coefficient" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="Hull zero-lift drag coefficient C_DH0 on volume^(2/3) (Hoerner)">

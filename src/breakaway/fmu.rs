@@ -52,7 +52,7 @@ variable_table! {
     BallonetMaxFraction => Var::real_parameter("ballonet_max_fraction", 1.0, "1", 0.0, 1.0, "Largest fraction of the hull the ballonet can fill; below (1 - this) of the hull in helium the hull goes slack"),
     DescentDragArea => Var::real_parameter("descent_drag_area", 110.0, "m2", 0.01, 1.0e5, "Drag area C_D*S of the flaccid hull in the point-mass descent (calibrated)"),
     DescentAddedMassFactor => Var::real_parameter("descent_added_mass_factor", 0.5, "1", 0.0, 10.0, "Added mass of the point-mass descent as a fraction of the displaced air"),
-    DescentVentFactor => Var::real_parameter("descent_vent_factor", 1.0, "1", 0.0, 1.0, "Discharge of the top holes on the flaccid descending hull relative to the taut hull (calibrated on configuration 2)"),
+    DescentVentFactor => Var::real_parameter("descent_vent_factor", 0.25, "1", 0.0, 1.0, "Discharge of the top holes on the flaccid descending hull relative to the taut hull (slack fabric folding over the valve); default 0.25 calibrated on Table 3 configuration 2 (terminal velocity vs time to descend)"),
     HullDragCoefficient => Var::real_parameter("hull_drag_coefficient", 0.025, "1", 0.0, 1.0, "Hull zero-lift drag coefficient C_DH0 on volume^(2/3) (Hoerner)"),
     FinLiftSlope => Var::real_parameter("fin_lift_slope", 2.0, "1", 0.0, 10.0, "Fin lift-curve slope per radian (Helmbold, aspect ratio 1-2)"),
     FinEfficiency => Var::real_parameter("fin_efficiency", 0.45, "1", 0.0, 1.0, "Fin efficiency eta_f with hull interference (Jones & DeLaurier: 0.3-0.6; 0.45 calibrated on Table 3, configurations 1-2)"),

@@ -21,12 +21,18 @@
 //! fall is faster in thinner air. Values: `hole_diameter` 0.25 m (C_d 0.6),
 //! `hull_superpressure` 30 Pa, `fin_efficiency` η_f 0.45, `descent_drag_area` 110 m² and
 //! the HWM-93 Mumbai *spring* profile (the paper does not name its season: choosing it on
-//! configurations 1–2 is part of the calibration). Result: config 1: 5567 m (paper 5664),
-//! 1480 s (1497), drift 4280 m (3977), 4.86 m/s (4.9); config 2: 4568 m (4194), 907 s
-//! (911), drift 2951 m (3451), 9.1 m/s (6.1). Still short: configuration 2's drift
-//! (−15 %) and, above all, its terminal velocity (+50 %): the top hole vents about 60 kg
-//! in the descent, and 6.1 m/s needs less than ~15 kg, which no flaccid-head geometry
-//! gives (the flow goes as √head, so it would need a head ~16 times smaller).
+//! configurations 1–2 is part of the calibration), and `descent_vent_factor` 0.25 (top
+//! holes on the flaccid hull vent a quarter of their taut discharge: slack fabric folds
+//! over the valve; without it, 1.0, config 2 lands at 9.1 m/s, +50 %). Result (asserted
+//! in tests/breakaway_table3.rs): config 1: 5567 m (paper 5664, −1.7 %), 1480 s (1497,
+//! −1.1 %), drift 4280 m (3977, +7.6 %), 4.86 m/s (4.9, −0.8 %); config 2: 4568 m (4194,
+//! +8.9 %), 1024 s (911, +12.4 %), drift 2876 m (3451, −16.7 %), 6.81 m/s (6.1, +11.6 %).
+//! Still short: configuration 2's time to descend and terminal velocity, which the vent
+//! factor trades against each other (balanced at ≈ +12 % each), and above all its drift,
+//! set in the ascent: configuration 2 reaches its steep nose-up climb earlier and drifts
+//! less; no setting of the calibration parameters brings the ratio of the two drifts
+//! (model 0.67) near the paper's 0.87, and the drift is extremely sensitive to η_f
+//! (config 1: 2870 m at 0.43, 5860 m at 0.47).
 
 pub mod added_mass;
 pub mod aero;

@@ -137,8 +137,14 @@ pub struct BreakawayParams {
     /// discharge on the taut hull. The paper's assumption 4 says only that top holes keep
     /// venting; on a slack envelope the fabric around a valve folds and partly covers it,
     /// and the gas bubble under it is shallow and shifts. No source gives the factor: it is
-    /// calibrated on configuration 2's terminal velocity (the only Table 3 datum that
-    /// depends on it), see the README.
+    /// calibrated on configuration 2 (the only Table 3 configuration it affects). Default
+    /// 0.25: with full discharge (1.0) the helium lost in descent makes configuration 2
+    /// land at 9.1 m/s (Table 3: 6.1, +50 %); the factor trades configuration 2's terminal
+    /// velocity (rises with it) against its time to descend (falls with it), and 0.25
+    /// balances the two at ≈ +12 % each (0.2 → 6.6 m/s, 1038 s; 0.3 → 7.0 m/s, 1012 s).
+    /// A valve covered to a quarter of its effective area by slack fabric is plausible, not
+    /// measured. Configuration 2's drift (−17 %) does not depend on it (it is set in the
+    /// ascent), see `tests/breakaway_table3.rs`.
     pub descent_vent_factor: f64,
     /// Inertia coefficients c such that I_CG,ii = c_i · m_total · V^(2/3) (assumption 6).
     /// Defaults from a uniform solid ellipsoid 40 m × 13 m: I_xx = m·2b²/5, I_yy = m(a²+b²)/5,
@@ -193,7 +199,7 @@ impl Default for BreakawayParams {
             descent_model: DescentModel::PointMass,
             descent_drag_area: 110.0,
             descent_added_mass_factor: 0.5,
-            descent_vent_factor: 1.0,
+            descent_vent_factor: 0.25,
             inertia_coefficients: [0.0733, 0.3837, 0.3837],
             include_jet_thrust: false,
             aero: AeroParams::default(),
