@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{33930ef8-fae0-4805-839e-0ea96fde6fbe}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{b305a7cc-88fd-849a-cb97-adac41fa0065}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BreakawayAerostat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -223,133 +223,140 @@
       <Real unit="1" min="0.0" max="5.0" start="1.2"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="include_jet_thrust" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Apply the valves&apos; jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)">
-      <Boolean start="false"/>
+    <ScalarVariable name="burst_superpressure" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Superpressure at the hull bottom at which the envelope bursts (the gas is lost and the hull falls)">
+      <Real unit="Pa" min="0.0" max="1000000.0" start="5000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="atmosphere_model" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Atmosphere: 1 NASA Glenn, 2 US Standard Atmosphere 1976">
-      <Integer min="1" max="2" start="2"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="wind_profile" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="Wind (default mumbai_spring: the season is not stated by the paper and was chosen on Table 3, configurations 1-2): none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps">
-      <String start="mumbai_spring"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="descent_model" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="Descent model after the apex: 1 point mass (the paper&apos;s), 2 6-DOF">
-      <Integer min="1" max="2" start="1"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="terminate_on_landing" valueReference="44" causality="parameter" variability="fixed" initial="exact" description="At touchdown, end the step with fmi2Discard and fmi2Terminated (else the state freezes and stepping goes on)">
+    <ScalarVariable name="include_jet_thrust" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Apply the valves&apos; jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="atmosphere_model" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="Atmosphere: 1 NASA Glenn, 2 US Standard Atmosphere 1976">
+      <Integer min="1" max="2" start="2"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="wind_profile" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="Wind (default mumbai_spring: the season is not stated by the paper and was chosen on Table 3, configurations 1-2): none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps">
+      <String start="mumbai_spring"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="descent_model" valueReference="44" causality="parameter" variability="fixed" initial="exact" description="Descent model after the apex: 1 point mass (the paper&apos;s), 2 6-DOF">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="wind_north" valueReference="45" causality="input" variability="continuous" description="Northward wind added to the profile (gusts from the master)">
-      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    <ScalarVariable name="terminate_on_landing" valueReference="45" causality="parameter" variability="fixed" initial="exact" description="At touchdown, end the step with fmi2Discard and fmi2Terminated (else the state freezes and stepping goes on)">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="wind_east" valueReference="46" causality="input" variability="continuous" description="Eastward wind added to the profile">
+    <ScalarVariable name="wind_north" valueReference="46" causality="input" variability="continuous" description="Northward wind added to the profile (gusts from the master)">
       <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="altitude" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Altitude of the centre of volume above sea level">
-      <Real unit="m" displayUnit="km"/>
+    <ScalarVariable name="wind_east" valueReference="47" causality="input" variability="continuous" description="Eastward wind added to the profile">
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="north" valueReference="48" causality="output" variability="continuous" initial="calculated" description="North of the breakaway point">
+    <ScalarVariable name="altitude" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Altitude of the centre of volume above sea level">
       <Real unit="m" displayUnit="km"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="east" valueReference="49" causality="output" variability="continuous" initial="calculated" description="East of the breakaway point">
+    <ScalarVariable name="north" valueReference="49" causality="output" variability="continuous" initial="calculated" description="North of the breakaway point">
       <Real unit="m" displayUnit="km"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="drift" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Horizontal distance from the breakaway point">
+    <ScalarVariable name="east" valueReference="50" causality="output" variability="continuous" initial="calculated" description="East of the breakaway point">
       <Real unit="m" displayUnit="km"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="vertical_velocity" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Vertical velocity, up positive">
-      <Real unit="m/s"/>
+    <ScalarVariable name="drift" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Horizontal distance from the breakaway point">
+      <Real unit="m" displayUnit="km"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="airspeed" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Speed relative to the air">
+    <ScalarVariable name="vertical_velocity" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Vertical velocity, up positive">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="roll" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Roll angle (ZYX Euler; frozen in the point-mass descent)">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="airspeed" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Speed relative to the air">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="pitch" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Pitch angle">
+    <ScalarVariable name="roll" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Roll angle (ZYX Euler; frozen in the point-mass descent)">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="yaw" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Yaw angle (heading of the nose)">
+    <ScalarVariable name="pitch" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Pitch angle">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="angle_of_attack" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Angle of attack atan2(w_r, u_r); 0 in the point-mass descent">
+    <ScalarVariable name="yaw" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Yaw angle (heading of the nose)">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="helium_mass" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Helium in the hull">
-      <Real unit="kg"/>
+    <ScalarVariable name="angle_of_attack" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Angle of attack atan2(w_r, u_r); 0 in the point-mass descent">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="gas_volume" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Helium volume">
-      <Real unit="m3"/>
+    <ScalarVariable name="helium_mass" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Helium in the hull">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="superpressure" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Superpressure at the lowest point of the gas">
-      <Real unit="Pa"/>
+    <ScalarVariable name="gas_volume" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Helium volume">
+      <Real unit="m3"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="vent_rate" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Helium leaving through the holes">
-      <Real unit="kg/s"/>
+    <ScalarVariable name="superpressure" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Superpressure at the lowest point of the gas">
+      <Real unit="Pa"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="valve_thrust" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Jet thrust of the venting gas, sum over the holes (upper bound, C_v = 1)">
-      <Real unit="N"/>
+    <ScalarVariable name="vent_rate" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Helium leaving through the holes">
+      <Real unit="kg/s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="net_lift" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Static lift: buoyancy minus weight">
+    <ScalarVariable name="valve_thrust" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Jet thrust of the venting gas, sum over the holes (upper bound, C_v = 1)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="phase" valueReference="63" causality="output" variability="discrete" initial="calculated" description="1 ascent, 2 descent, 3 landed">
-      <Integer/>
+    <ScalarVariable name="net_lift" valueReference="63" causality="output" variability="continuous" initial="calculated" description="Static lift: buoyancy minus weight">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="landed" valueReference="64" causality="output" variability="discrete" initial="calculated" description="The aerostat has touched down">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="max_altitude" valueReference="65" causality="output" variability="continuous" initial="calculated" description="Highest altitude so far">
-      <Real unit="m" displayUnit="km"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="apex_time" valueReference="66" causality="output" variability="continuous" initial="calculated" description="Time of the apex from breakage (0 before it)">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="landing_time" valueReference="67" causality="output" variability="continuous" initial="calculated" description="Time of touchdown from breakage (0 before it)">
-      <Real unit="s"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="impact_velocity" valueReference="68" causality="output" variability="continuous" initial="calculated" description="Descent rate at touchdown (0 before it)">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="solver_steps" valueReference="69" causality="output" variability="discrete" initial="calculated" description="Accepted integrator steps so far">
+    <ScalarVariable name="phase" valueReference="64" causality="output" variability="discrete" initial="calculated" description="1 ascent, 2 descent, 3 landed">
       <Integer/>
     </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="landed" valueReference="65" causality="output" variability="discrete" initial="calculated" description="The aerostat has touched down">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="burst" valueReference="66" causality="output" variability="discrete" initial="calculated" description="The envelope has burst (superpressure reached burst_superpressure)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="max_altitude" valueReference="67" causality="output" variability="continuous" initial="calculated" description="Highest altitude so far">
+      <Real unit="m" displayUnit="km"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="apex_time" valueReference="68" causality="output" variability="continuous" initial="calculated" description="Time of the apex from breakage (0 before it)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="landing_time" valueReference="69" causality="output" variability="continuous" initial="calculated" description="Time of touchdown from breakage (0 before it)">
+      <Real unit="s"/>
+    </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="solver_rhs_evaluations" valueReference="70" causality="output" variability="discrete" initial="calculated" description="Right-hand-side evaluations so far">
+    <ScalarVariable name="impact_velocity" valueReference="70" causality="output" variability="continuous" initial="calculated" description="Descent rate at touchdown (0 before it)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="solver_steps" valueReference="71" causality="output" variability="discrete" initial="calculated" description="Accepted integrator steps so far">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="solver_rhs_evaluations" valueReference="72" causality="output" variability="discrete" initial="calculated" description="Right-hand-side evaluations so far">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
@@ -373,9 +380,10 @@
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
@@ -399,6 +407,8 @@
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -46,11 +46,12 @@ fn calm(holes_bottom: i32, holes_top: i32) -> Values {
 }
 
 #[test]
-fn without_holes_and_wind_it_climbs_to_its_static_ceiling_without_lateral_motion() {
+fn without_holes_wind_or_burst_limit_it_climbs_to_its_static_ceiling_without_lateral_motion() {
     // Hand calculation (physics.md §3): the hull stays full of the 539.5 kg of helium it
     // held at 1000 m; it floats where ρ_a · 3500 m³ = 1750 + 539.5 kg, ρ_a = 0.6542 kg/m³,
     // which USSA-1976 puts at 6.08 km (ρ(6000 m) = 0.6601, ρ(6100 m) = 0.6528 kg/m³).
     let mut v = calm(0, 0);
+    v.set_real(V::BurstSuperpressure, 1.0e6); // an envelope that does not burst
     let mut lateral: f64 = 0.0;
     fly(&mut v, 4000.0, 10.0, |_, o| {
         lateral = lateral.max(o.real(V::East).abs())
@@ -121,4 +122,57 @@ fn jet_thrust_is_small_against_the_weight() {
         100.0 * max_thrust / weight
     );
     assert!(max_thrust > 0.0 && max_thrust < 0.02 * weight);
+}
+
+#[test]
+fn without_holes_the_envelope_bursts_and_the_payload_falls() {
+    // A full hull that cannot vent: its superpressure grows as it climbs (the gas law at fixed
+    // volume: about 1 kPa per 100 m here) until the 5 kPa default burst limit, near
+    // 1.6 km by hand (89.9 kPa · 278.4/281.65 − 84.6 kPa ≈ 4.2 kPa at 1500 m); then the gas
+    // is lost and it falls with the descent drag area, far faster than a vented descent.
+    let mut v = calm(0, 0);
+    fly(&mut v, 4000.0, 1.0, |_, _| {});
+    assert!(v.boolean(V::Burst) && v.boolean(V::Landed));
+    assert_eq!(v.real(V::HeliumMass), 0.0);
+    let apex = v.real(V::MaxAltitude);
+    assert!((1400.0..1900.0).contains(&apex), "burst at {apex}");
+    // Terminal velocity of 1750 kg on 110 m² at sea level: sqrt(2·1750·9.81/(1.225·110)) = 15.9 m/s.
+    assert!(
+        (v.real(V::ImpactVelocity) - 15.9).abs() < 1.0,
+        "{}",
+        v.real(V::ImpactVelocity)
+    );
+}
+
+#[test]
+fn very_large_holes_and_strong_winds_stay_finite() {
+    // Edge cases: holes of 2 m (a torn hull), and a 30 m/s wind added by the master.
+    for (d, wind) in [(2.0, 0.0), (0.25, 30.0), (2.0, 30.0)] {
+        let mut v = Values::from_table(VARIABLES);
+        v.set_real(V::HoleDiameter, d);
+        v.set_real(V::WindEast, wind);
+        let mut all_finite = true;
+        fly(&mut v, 6000.0, 5.0, |_, o| {
+            all_finite &= o.reals.iter().all(|x| x.is_finite())
+        });
+        assert!(all_finite, "d = {d}, wind = {wind}");
+        assert!(v.boolean(V::Landed), "d = {d}, wind = {wind}");
+        if wind > 0.0 {
+            // It drifts downwind at about the wind speed for the whole flight.
+            let drift_rate = v.real(V::East) / v.real(V::LandingTime);
+            assert!(drift_rate > 20.0, "{drift_rate}");
+        }
+    }
+}
+
+#[test]
+fn a_ground_above_the_breakaway_point_is_reached_on_the_way_down() {
+    // A plateau at 1500 m downwind of a tether that broke at 1000 m: the aerostat climbs
+    // through 1500 m, and touches down there on the way down.
+    let mut v = Values::from_table(VARIABLES);
+    v.set_real(V::GroundAltitude, 1500.0);
+    fly(&mut v, 4000.0, 5.0, |_, _| {});
+    assert!(v.boolean(V::Landed));
+    assert!((v.real(V::Altitude) - 1500.0).abs() < 1e-6);
+    assert!(v.real(V::MaxAltitude) > 4000.0);
 }

@@ -63,7 +63,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 /// Length of the state vector.
 pub const STATE_DIM: usize = 14;
 /// Number of event functions.
-pub const NUM_EVENTS: usize = 5;
+pub const NUM_EVENTS: usize = 6;
 /// Event index: valve opening starts.
 pub const EV_VALVE_START: usize = 0;
 /// Event index: valve fully open.
@@ -74,6 +74,8 @@ pub const EV_APEX: usize = 2;
 pub const EV_TOUCHDOWN: usize = 3;
 /// Event index: hull goes slack.
 pub const EV_SLACK: usize = 4;
+/// Event index: the superpressure reaches the envelope's burst limit.
+pub const EV_BURST: usize = 5;
 
 /// Quaternion-norm stabilisation gain (1/s), see [`quaternion_derivative`].
 const QUAT_GAIN: f64 = 1.0;
@@ -140,6 +142,8 @@ pub struct BreakawayOde {
     pub wind_east: f64,
     /// Current phase.
     pub phase: Phase,
+    /// The envelope has burst (its superpressure reached `burst_superpressure`).
+    pub burst: bool,
     wind: WindProfile,
     k: KFactors,
     aero: AeroModel,
@@ -184,6 +188,7 @@ impl BreakawayOde {
             wind_north: 0.0,
             wind_east: 0.0,
             phase: Phase::Ascent6Dof,
+            burst: false,
             wind,
             k,
             aero,
@@ -482,6 +487,14 @@ impl BreakawayOde {
                 self.start_descent(y)
             }
             (EV_SLACK, Phase::Ascent6Dof) => self.start_descent(y),
+            // The envelope tears: the lifting gas is lost at once ("sudden loss of buoyancy
+            // and thereafter high descent rate", the paper's introduction) and the torn hull
+            // falls as a point mass with the descent drag area.
+            (EV_BURST, Phase::Ascent6Dof) => {
+                self.burst = true;
+                y[13] = 0.0;
+                self.start_descent(y)
+            }
             (EV_TOUCHDOWN, Phase::Ascent6Dof | Phase::DescentPointMass | Phase::Descent6Dof)
                 if out.altitude <= self.params.ground_altitude + 1e-6 =>
             {
@@ -493,6 +506,11 @@ impl BreakawayOde {
     }
 
     fn start_descent(&mut self, y: &mut [f64]) -> bool {
+        if self.altitude(y) <= self.params.ground_altitude {
+            // It never rose above a ground higher than the breakaway point.
+            self.phase = Phase::Landed;
+            return true;
+        }
         match self.params.descent_model {
             DescentModel::PointMass => {
                 let att = attitude(&y[3..7]);
@@ -543,12 +561,16 @@ impl OdeSystem for BreakawayOde {
         } else {
             -1.0
         };
-        g[EV_TOUCHDOWN] = if self.phase == Phase::Landed {
-            1.0
-        } else {
+        // Touchdown is armed once the aerostat is above the ground: a ground higher than the
+        // breakaway point (a plateau downwind) is reached on the way down.
+        let armed = self.phase != Phase::Landed
+            && (self.phase != Phase::Ascent6Dof || p.breakaway_altitude > p.ground_altitude);
+        g[EV_TOUCHDOWN] = if armed {
             self.altitude(y) - p.ground_altitude
+        } else {
+            1.0
         };
-        g[EV_SLACK] = if ascent {
+        (g[EV_SLACK], g[EV_BURST]) = if ascent {
             let amb = ambient(self.atmosphere, self.altitude(y));
             let gs = taut_gas(
                 y[13],
@@ -558,9 +580,12 @@ impl OdeSystem for BreakawayOde {
                 p.hull_superpressure,
                 p.helium_gas_constant,
             );
-            gs.helium_volume - (1.0 - p.ballonet_max_fraction) * p.envelope_volume
+            (
+                gs.helium_volume - (1.0 - p.ballonet_max_fraction) * p.envelope_volume,
+                p.burst_superpressure - gs.superpressure_bottom,
+            )
         } else {
-            1.0
+            (1.0, 1.0)
         };
     }
 }

@@ -5,7 +5,7 @@
 //! `apex_time` are counted from it.
 
 use super::aero::AeroParams;
-use super::dynamics::{BreakawayOde, Phase, EV_TOUCHDOWN, STATE_DIM};
+use super::dynamics::{BreakawayOde, Phase, EV_BURST, EV_TOUCHDOWN, STATE_DIM};
 use super::params::{BreakawayParams, DescentModel};
 use crate::atmosphere::AtmosphereModel;
 use crate::codec::{CodecError, Reader, Writer};
@@ -57,6 +57,7 @@ variable_table! {
     FinLiftSlope => Var::real_parameter("fin_lift_slope", 2.0, "1", 0.0, 10.0, "Fin lift-curve slope per radian (Helmbold, aspect ratio 1-2)"),
     FinEfficiency => Var::real_parameter("fin_efficiency", 0.45, "1", 0.0, 1.0, "Fin efficiency eta_f with hull interference (Jones & DeLaurier: 0.3-0.6; 0.45 calibrated on Table 3, configurations 1-2)"),
     CrossflowDragCoefficient => Var::real_parameter("crossflow_drag_coefficient", 1.2, "1", 0.0, 5.0, "Cross-flow drag coefficient C_dn of a cylinder (Jorgensen, subcritical)"),
+    BurstSuperpressure => Var::real_parameter("burst_superpressure", 5000.0, "Pa", 0.0, 1.0e6, "Superpressure at the hull bottom at which the envelope bursts (the gas is lost and the hull falls)"),
     IncludeJetThrust => Var::boolean_parameter("include_jet_thrust", false, "Apply the valves' jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)"),
     AtmosphereModelVar => Var::integer_parameter("atmosphere_model", 2, 1, 2, "Atmosphere: 1 NASA Glenn, 2 US Standard Atmosphere 1976"),
     WindProfileVar => Var::string_parameter("wind_profile", "mumbai_spring", "Wind (default mumbai_spring: the season is not stated by the paper and was chosen on Table 3, configurations 1-2): none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps"),
@@ -82,6 +83,7 @@ variable_table! {
     NetLift => Var::real_output("net_lift", "N", "Static lift: buoyancy minus weight"),
     PhaseVar => Var::integer_output("phase", "1 ascent, 2 descent, 3 landed"),
     Landed => Var::boolean_output("landed", "The aerostat has touched down"),
+    Burst => Var::boolean_output("burst", "The envelope has burst (superpressure reached burst_superpressure)"),
     MaxAltitude => Var::real_output("max_altitude", "m", "Highest altitude so far").display("km"),
     ApexTime => Var::real_output("apex_time", "s", "Time of the apex from breakage (0 before it)"),
     LandingTime => Var::real_output("landing_time", "s", "Time of touchdown from breakage (0 before it)"),
@@ -170,6 +172,7 @@ pub fn params_from_values(v: &Values) -> Result<(BreakawayParams, AtmosphereMode
         descent_drag_area: v.real(V::DescentDragArea),
         descent_added_mass_factor: v.real(V::DescentAddedMassFactor),
         descent_vent_factor: v.real(V::DescentVentFactor),
+        burst_superpressure: v.real(V::BurstSuperpressure),
         include_jet_thrust: v.boolean(V::IncludeJetThrust),
         aero: AeroParams {
             c_dh0: v.real(V::HullDragCoefficient),
@@ -180,7 +183,7 @@ pub fn params_from_values(v: &Values) -> Result<(BreakawayParams, AtmosphereMode
         },
         ..d
     };
-    let checks: [(bool, String); 5] = [
+    let checks: [(bool, String); 4] = [
         (
             p.payload_mass <= p.all_up_mass,
             format!(
@@ -200,13 +203,6 @@ pub fn params_from_values(v: &Values) -> Result<(BreakawayParams, AtmosphereMode
             format!(
                 "hull_diameter = {} m exceeds hull_length = {} m (the hull is prolate)",
                 p.hull_diameter, p.hull_length
-            ),
-        ),
-        (
-            p.breakaway_altitude > p.ground_altitude,
-            format!(
-                "breakaway_altitude = {} m must be above ground_altitude = {} m",
-                p.breakaway_altitude, p.ground_altitude
             ),
         ),
         (
@@ -356,6 +352,12 @@ impl Model for Breakaway {
                     self.max_altitude = self.max_altitude.max(out.altitude);
                     if ode.handle_event(index, tau, &mut self.y) {
                         self.solver.set_step_size(0.0);
+                        if index == EV_BURST && ode.burst {
+                            ctx.logger.event(&format!(
+                                "t = {tau:.3} s: the envelope burst at {:.1} m ({:.0} Pa over burst_superpressure)",
+                                out.altitude, out.superpressure
+                            ));
+                        }
                         if before == Phase::Ascent6Dof && ode.phase != Phase::Landed {
                             self.apex_time = tau;
                             ctx.logger.event(&format!(
@@ -422,6 +424,7 @@ impl Model for Breakaway {
         };
         v.set_integer(V::PhaseVar, phase);
         v.set_boolean(V::Landed, ode.phase == Phase::Landed);
+        v.set_boolean(V::Burst, ode.burst);
         v.set_real(V::MaxAltitude, self.max_altitude);
         v.set_real(V::ApexTime, self.apex_time);
         v.set_real(V::LandingTime, self.landing_time);
