@@ -151,6 +151,53 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
+    instantiate(
+        crate::models::find_by_guid,
+        crate::models::guid_list,
+        instanceName,
+        fmuType,
+        fmuGUID,
+        fmuResourceLocation,
+        functions,
+        loggingOn,
+    )
+}
+
+/// `fmi2Instantiate` for a model that is not in the registry (tests only: e.g. a model
+/// that panics, to check the panic guard). The same code path as `fmi2Instantiate`, with
+/// `info` as the only model: `fmuGUID` must be `crate::xml::guid(info)`.
+#[doc(hidden)]
+pub unsafe fn instantiate_model(
+    info: &'static crate::model::ModelInfo,
+    instanceName: fmi2String,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    instantiate(
+        |g| (g == crate::xml::guid(info)).then_some(info),
+        || format!("{} {}", info.model_identifier, crate::xml::guid(info)),
+        instanceName,
+        fmi2Type::fmi2CoSimulation as i32,
+        fmuGUID,
+        fmuResourceLocation,
+        functions,
+        loggingOn,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn instantiate(
+    find_by_guid: impl FnOnce(&str) -> Option<&'static crate::model::ModelInfo>,
+    guid_list: impl FnOnce() -> String,
+    instanceName: fmi2String,
+    fmuType: std::ffi::c_int,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
     if functions.is_null() {
         return std::ptr::null_mut();
     }
@@ -171,10 +218,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         }
         let guid = opt_str(fmuGUID).unwrap_or_default();
-        let Some(info) = crate::models::find_by_guid(&guid) else {
+        let Some(info) = find_by_guid(&guid) else {
             logger.error(&format!(
                 "fmi2Instantiate: GUID '{guid}' does not match this FMU's modelDescription.xml ({})",
-                crate::models::guid_list()
+                guid_list()
             ));
             return std::ptr::null_mut();
         };

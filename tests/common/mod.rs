@@ -268,6 +268,27 @@ impl Slave {
         info: &'static ModelInfo,
         opts: Options,
     ) -> Result<Slave, InstantiateFailed> {
+        let fmu_type = opts.fmu_type;
+        // SAFETY: the arguments `instantiate_via` passes are valid for the call.
+        Slave::instantiate_via(info, opts, |name, guid, res, functions, logging_on| unsafe {
+            fmi::fmi2Instantiate(name, fmu_type, guid, res, functions, FMI2_FALSE, logging_on)
+        })
+    }
+
+    /// `instantiate` through another instantiation function than `fmi2Instantiate` (e.g.
+    /// `exports::instantiate_model` for a test-only model); it receives the instance name,
+    /// GUID, resource location, callbacks and loggingOn (`opts.fmu_type` is not passed).
+    pub fn instantiate_via(
+        info: &'static ModelInfo,
+        opts: Options,
+        instantiate: impl FnOnce(
+            fmi2String,
+            fmi2String,
+            fmi2String,
+            *const fmi2CallbackFunctions,
+            fmi2Boolean,
+        ) -> fmi2Component,
+    ) -> Result<Slave, InstantiateFailed> {
         let env = Env::new();
         let name = opt_cstring(&opts.instance_name);
         let guid = CString::new(opts.guid.clone().unwrap_or_else(|| guid(info))).unwrap();
@@ -281,18 +302,14 @@ impl Slave {
         } else {
             &cbs
         };
-        // SAFETY: valid C strings (or null) and a callback structure that outlives the call.
-        let c = unsafe {
-            fmi::fmi2Instantiate(
-                ptr_of(&name),
-                opts.fmu_type,
-                guid.as_ptr(),
-                ptr_of(&res),
-                functions,
-                FMI2_FALSE,
-                opts.logging_on as fmi2Boolean,
-            )
-        };
+        // Valid C strings (or null) and a callback structure that outlive the call.
+        let c = instantiate(
+            ptr_of(&name),
+            guid.as_ptr(),
+            ptr_of(&res),
+            functions,
+            opts.logging_on as fmi2Boolean,
+        );
         for s in [name, Some(guid), res].into_iter().flatten() {
             let mut bytes = s.into_bytes();
             bytes.fill(b'#');
@@ -774,4 +791,21 @@ pub fn run_alone(
     s.initialize_with(params);
     f(&mut s);
     s.snapshot()
+}
+
+/// `file://` URI of the repository's `resources/` folder (the wind profiles that
+/// BreakawayAerostat reads by default).
+pub fn resources_uri() -> String {
+    format!("file://{}/resources", env!("CARGO_MANIFEST_DIR"))
+}
+
+impl Options {
+    /// Default options with `name` and the repository's resources folder.
+    pub fn with_resources(name: &str) -> Options {
+        Options {
+            instance_name: Some(name.to_string()),
+            resource_location: Some(resources_uri()),
+            ..Options::default()
+        }
+    }
 }
