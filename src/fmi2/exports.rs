@@ -63,6 +63,13 @@ unsafe fn guard(
     }
     let inst = &mut slot.inst;
     if inst.state == State::Fatal {
+        let msg = format!(
+            "{fname}: not allowed in state fatal of instance '{}'; it must be freed",
+            inst.name
+        );
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            inst.logger.log(fmi2Error, Category::StatusError, &msg)
+        }));
         return fmi2Error;
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
