@@ -1,0 +1,253 @@
+//! The panic guard of the C boundary: a panic inside a model becomes `fmi2Fatal` plus a
+//! log message (not an abort, not an unwind into the host), the instance refuses every
+//! later call with `fmi2Error`, and `fmi2FreeInstance` still frees it.
+//!
+//! No registered model panics, so this test instantiates a test-only model through
+//! `exports::instantiate_model`, the code path of `fmi2Instantiate` with another model
+//! table, and then calls the real exports.
+
+mod common;
+
+use aerostat_fmu::codec::{CodecError, Reader, Writer};
+use aerostat_fmu::fmi2::exports as fmi;
+use aerostat_fmu::fmi2::types::fmi2Status::*;
+use aerostat_fmu::fmi2::types::*;
+use aerostat_fmu::model::{Context, DefaultExperiment, Model, ModelError, ModelInfo, StepResult};
+use aerostat_fmu::variables::{Values, Var};
+use common::*;
+
+const PANIC_TEXT: &str = "deliberate test panic in do_step";
+
+static VARIABLES: &[Var] = &[
+    Var::time(),
+    Var::real_parameter("k", 1.0, "1", 0.0, 10.0, "A parameter"),
+    Var::real_output("y", "1", "An output"),
+];
+
+/// Integrates nothing; panics in its first step.
+struct Panicking;
+
+impl Model for Panicking {
+    fn initialize(&mut self, _: &Context, _: &Values, _: f64) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _: &Context,
+        _: &Values,
+        _: f64,
+        _: f64,
+    ) -> Result<StepResult, ModelError> {
+        panic!("{PANIC_TEXT}");
+    }
+    fn write_outputs(&self, v: &mut Values) {
+        v.reals[2] = 1.0;
+    }
+    fn save(&self, _: &mut Writer) {}
+    fn load(&mut self, _: &mut Reader, _: &Values) -> Result<(), CodecError> {
+        Ok(())
+    }
+}
+
+static PANICKING: ModelInfo = ModelInfo {
+    model_identifier: "PanickingTestModel",
+    model_name: "PanickingTestModel",
+    description: "test only: panics in do_step",
+    variables: VARIABLES,
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 10.0,
+        tolerance: 1e-6,
+        step_size: 1.0,
+    },
+    documentation_html: "",
+    resources: &[],
+    create: || Box::new(Panicking),
+};
+
+fn instantiate_panicking(name: &str) -> Slave {
+    Slave::instantiate_via(&PANICKING, Options::named(name), |n, g, r, f, l| {
+        // SAFETY: valid C strings and callbacks for the duration of the call.
+        unsafe { fmi::instantiate_model(&PANICKING, n, g, r, f, l) }
+    })
+    .unwrap_or_else(|e| panic!("instantiate_model failed: {:?}", e.log))
+}
+
+#[test]
+fn instantiate_model_refuses_a_wrong_guid_like_fmi2instantiate() {
+    let opts = Options {
+        guid: Some("{not-the-guid}".into()),
+        ..Options::named("wrong")
+    };
+    let r = Slave::instantiate_via(&PANICKING, opts, |n, g, r, f, l| {
+        // SAFETY: valid C strings and callbacks for the duration of the call.
+        unsafe { fmi::instantiate_model(&PANICKING, n, g, r, f, l) }
+    });
+    let log = r.err().expect("a wrong GUID is refused").log;
+    assert_logged(&log, fmi2Error, &["fmi2Instantiate", "{not-the-guid}"]);
+}
+
+#[test]
+fn a_panic_in_do_step_is_fmi2fatal_with_a_message_and_the_instance_is_dead() {
+    let mut s = instantiate_panicking("panicky");
+    s.initialize(0.0, None);
+    assert_eq!(s.real("y"), 1.0);
+    s.clear_log();
+
+    // The real export, called as an importer calls it.
+    // SAFETY: a valid component.
+    let st = unsafe { fmi::fmi2DoStep(s.component(), 0.0, 1.0, FMI2_TRUE) };
+    assert_eq!(st, fmi2Fatal);
+    let log = s.take_log();
+    assert_logged(&log, fmi2Fatal, &["fmi2DoStep", "panic", PANIC_TEXT]);
+    assert!(
+        log.iter().all(|r| r.category == "logStatusFatal"),
+        "{log:?}"
+    );
+
+    // Every later call but FreeInstance is refused with fmi2Error (and says why).
+    let c = s.component();
+    let vr = [2u32];
+    let mut x = [0.0f64];
+    let mut i = [0i32];
+    let mut b = [0i32];
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    let mut size = 0usize;
+    let mut status = fmi2OK;
+    let mut strs = [std::ptr::null::<std::ffi::c_char>()];
+    // SAFETY: a valid component and valid out pointers.
+    let later: Vec<(&str, fmi2Status)> = unsafe {
+        vec![
+            ("fmi2DoStep", fmi::fmi2DoStep(c, 0.0, 1.0, FMI2_TRUE)),
+            (
+                "fmi2GetReal",
+                fmi::fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            ),
+            (
+                "fmi2SetReal",
+                fmi::fmi2SetReal(c, [1u32].as_ptr(), 1, [2.0].as_ptr()),
+            ),
+            (
+                "fmi2GetInteger",
+                fmi::fmi2GetInteger(c, vr.as_ptr(), 0, i.as_mut_ptr()),
+            ),
+            (
+                "fmi2GetBoolean",
+                fmi::fmi2GetBoolean(c, vr.as_ptr(), 0, b.as_mut_ptr()),
+            ),
+            (
+                "fmi2GetString",
+                fmi::fmi2GetString(c, vr.as_ptr(), 0, strs.as_mut_ptr()),
+            ),
+            (
+                "fmi2SetInteger",
+                fmi::fmi2SetInteger(c, vr.as_ptr(), 0, i.as_ptr()),
+            ),
+            (
+                "fmi2SetBoolean",
+                fmi::fmi2SetBoolean(c, vr.as_ptr(), 0, b.as_ptr()),
+            ),
+            (
+                "fmi2SetString",
+                fmi::fmi2SetString(c, vr.as_ptr(), 0, strs.as_ptr()),
+            ),
+            (
+                "fmi2SetDebugLogging",
+                fmi::fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),
+            ),
+            (
+                "fmi2SetupExperiment",
+                fmi::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            ),
+            (
+                "fmi2EnterInitializationMode",
+                fmi::fmi2EnterInitializationMode(c),
+            ),
+            (
+                "fmi2ExitInitializationMode",
+                fmi::fmi2ExitInitializationMode(c),
+            ),
+            ("fmi2Terminate", fmi::fmi2Terminate(c)),
+            ("fmi2Reset", fmi::fmi2Reset(c)),
+            ("fmi2GetFMUstate", fmi::fmi2GetFMUstate(c, &mut state)),
+            ("fmi2SetFMUstate", fmi::fmi2SetFMUstate(c, state)),
+            ("fmi2FreeFMUstate", fmi::fmi2FreeFMUstate(c, &mut state)),
+            (
+                "fmi2SerializedFMUstateSize",
+                fmi::fmi2SerializedFMUstateSize(c, state, &mut size),
+            ),
+            (
+                "fmi2SerializeFMUstate",
+                fmi::fmi2SerializeFMUstate(c, state, std::ptr::null_mut(), 0),
+            ),
+            (
+                "fmi2DeSerializeFMUstate",
+                fmi::fmi2DeSerializeFMUstate(c, std::ptr::null(), 0, &mut state),
+            ),
+            (
+                "fmi2GetDirectionalDerivative",
+                fmi::fmi2GetDirectionalDerivative(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null_mut(),
+                ),
+            ),
+            (
+                "fmi2SetRealInputDerivatives",
+                fmi::fmi2SetRealInputDerivatives(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null(),
+                ),
+            ),
+            (
+                "fmi2GetRealOutputDerivatives",
+                fmi::fmi2GetRealOutputDerivatives(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null_mut(),
+                ),
+            ),
+            ("fmi2CancelStep", fmi::fmi2CancelStep(c)),
+            (
+                "fmi2GetStatus",
+                fmi::fmi2GetStatus(c, DO_STEP_STATUS, &mut status),
+            ),
+            (
+                "fmi2GetRealStatus",
+                fmi::fmi2GetRealStatus(c, LAST_SUCCESSFUL_TIME, &mut x[0]),
+            ),
+            (
+                "fmi2GetIntegerStatus",
+                fmi::fmi2GetIntegerStatus(c, 0, &mut i[0]),
+            ),
+            (
+                "fmi2GetBooleanStatus",
+                fmi::fmi2GetBooleanStatus(c, TERMINATED, &mut b[0]),
+            ),
+            (
+                "fmi2GetStringStatus",
+                fmi::fmi2GetStringStatus(c, 0, &mut strs[0]),
+            ),
+        ]
+    };
+    assert!(state.is_null(), "no state was made from a fatal instance");
+    let log = s.take_log();
+    for (f, st) in &later {
+        assert_eq!(*st, fmi2Error, "{f} after fmi2Fatal");
+        assert_logged(&log, fmi2Error, &[f, "fatal"]);
+    }
+    // fmi2FreeInstance (in Drop) frees the dead instance; a fresh instance works.
+    drop(s);
+    let mut fresh = instantiate_panicking("fresh");
+    fresh.initialize(0.0, None);
+    assert_eq!(fresh.real("y"), 1.0);
+}
