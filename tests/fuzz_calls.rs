@@ -1,0 +1,1093 @@
+//! Call-sequence fuzzing of the C ABI: every model of `aerostat_fmu::models::all()` is
+//! driven through the real `extern "C"` exports by a seeded pseudo-random sequence of all
+//! 34 FMI 2.0 functions, in every state, with random arguments: valid and invalid value
+//! references, NaN, ±inf, huge, tiny and negative values, zero and negative step sizes,
+//! null pointers where the standard allows them (and where it does not, with nvr > 0),
+//! FMU states got, set, overwritten, freed, serialized and deserialized (valid, corrupted,
+//! truncated, random, of the other model, and corrupted with a re-computed checksum).
+//!
+//! Checked on every call: no panic escapes and nothing aborts (the test process would
+//! die); no call returns fmi2Fatal (no model panics); a call that returns fmi2Error logged
+//! an fmi2Error message; a Real read with fmi2OK is finite, a Boolean is 0 or 1; the two
+//! inquiry functions answer "default" and "2.0". After errors, a fresh instance, and an
+//! errored instance after fmi2Reset, give the same short legal run, bit for bit, as a
+//! reference run made before the fuzzing.
+//!
+//! CI: 20 000 calls per model with a fixed seed. Long run (figures in ROBUSTNESS.md):
+//!     FUZZ_CALLS=1000000 cargo test --release --test fuzz_calls -- --nocapture
+//! `FUZZ_SEED=<u64>` changes the seed; a failure message names the seed and call index.
+
+mod common;
+
+use aerostat_fmu::fmi2::exports as fmi;
+use aerostat_fmu::fmi2::types::fmi2Status::{self, *};
+use aerostat_fmu::fmi2::types::*;
+use aerostat_fmu::model::ModelInfo;
+use aerostat_fmu::variables::{Kind, Start, Var};
+use common::*;
+use std::ffi::{c_char, c_int, CStr, CString};
+use std::time::Instant;
+
+const DEFAULT_CALLS: u64 = 20_000;
+const DEFAULT_SEED: u64 = 0x5EED_F022_2024_0001;
+const MAX_SLAVES: usize = 3;
+const MAX_STATES: usize = 12;
+const MAX_BLOBS: usize = 12;
+
+// ---- PRNG ------------------------------------------------------------------------------------
+
+/// SplitMix64 (Steele, Lea, Flood 2014): small, fast, good enough to pick calls.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+    /// Uniform in [0, 1).
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
+        xs[self.below(xs.len())]
+    }
+}
+
+const SPECIAL_REALS: [f64; 14] = [
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    0.0,
+    -0.0,
+    f64::MAX,
+    f64::MIN,
+    f64::MIN_POSITIVE,
+    -f64::MIN_POSITIVE,
+    1e300,
+    -1e300,
+    1e-300,
+    -1.0,
+    1e9,
+];
+
+const SPECIAL_INTS: [i32; 9] = [i32::MIN, i32::MAX, -1, 0, 1, 2, 3, 101, -100];
+
+/// FNV-1a 64, the checksum that ends a serialized state: lets the fuzzer forge corrupted
+/// states that pass the checksum and reach the parser.
+fn fnv1a(data: &[u8]) -> u64 {
+    data.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+fn strings() -> Vec<CString> {
+    [
+        "none",
+        "mumbai_winter",
+        "mumbai_summer",
+        "bogus_profile",
+        "",
+        "/nonexistent/wind.csv",
+        "../../../../etc/passwd",
+        "%s%s%s%n%d",
+        "logEvents",
+        "logAll",
+        "logStatusError",
+        "\u{00e9}\u{1F388} unicode",
+    ]
+    .iter()
+    .map(|s| CString::new(*s).unwrap())
+    .chain([
+        CString::new("x".repeat(10_000)).unwrap(),
+        CString::new(vec![0xffu8, 0xfe, b'a']).unwrap(), // not UTF-8
+    ])
+    .collect()
+}
+
+// ---- the fuzzer --------------------------------------------------------------------------
+
+struct Member {
+    slave: Slave,
+    /// Instantiated with the repository's resources: a reset and a legal run must work.
+    good_resources: bool,
+    /// Error messages can reach the log: a logger was given and fmi2SetDebugLogging did
+    /// not switch logStatusError off.
+    errors_logged: bool,
+    has_logger: bool,
+}
+
+#[derive(Default, Debug)]
+struct Stats {
+    calls: u64,
+    ok: u64,
+    warning: u64,
+    discard: u64,
+    error: u64,
+    null_instantiations: u64,
+    forged_states_tried: u64,
+    forged_states_accepted: u64,
+    fresh_checks: u64,
+    reset_checks: u64,
+    /// Per function: (calls, fmi2OK answers).
+    per_function: std::collections::BTreeMap<&'static str, (u64, u64)>,
+}
+
+struct Fuzzer {
+    info: &'static ModelInfo,
+    seed: u64,
+    rng: Rng,
+    members: Vec<Member>,
+    states: Vec<fmi2FMUstate>,
+    blobs: Vec<Vec<u8>>,
+    foreign_blob: Vec<u8>,
+    /// Not a component or state of this FMU: a pointer to memory that is ours.
+    garbage: Box<[u64; 32]>,
+    strings: Vec<CString>,
+    reference: Snapshot,
+    errors_since_check: u64,
+    stats: Stats,
+    call_index: u64,
+    /// (loggingOn, categories) of the last fmi2SetDebugLogging call.
+    last_debug: Option<(bool, Vec<String>)>,
+}
+
+/// The short legal run that must give the same result in every fresh or reset instance.
+fn legal_run(s: &mut Slave) -> Snapshot {
+    s.initialize(0.0, Some(100.0));
+    s.step_until(10.0, 2.0);
+    s.snapshot()
+}
+
+fn fresh(info: &'static ModelInfo, name: &str) -> Slave {
+    Slave::instantiate(info, Options::with_resources(name))
+        .unwrap_or_else(|e| panic!("fmi2Instantiate failed: {:?}", e.log))
+}
+
+/// A serialized state of `info` after a few steps.
+fn some_state(info: &'static ModelInfo) -> Vec<u8> {
+    let mut s = fresh(info, "donor");
+    s.initialize(0.0, None);
+    s.step_until(4.0, 2.0);
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(s.get_fmu_state(&mut st), fmi2OK);
+    let b = s.serialize_fmu_state(st).unwrap();
+    assert_eq!(s.free_fmu_state(&mut st), fmi2OK);
+    b
+}
+
+impl Fuzzer {
+    fn new(info: &'static ModelInfo, seed: u64) -> Fuzzer {
+        let other = aerostat_fmu::models::all()
+            .into_iter()
+            .find(|m| m.model_identifier != info.model_identifier);
+        let reference = legal_run(&mut fresh(info, "reference"));
+        Fuzzer {
+            info,
+            seed,
+            rng: Rng(seed ^ fnv1a(info.model_identifier.as_bytes())),
+            members: Vec::new(),
+            states: Vec::new(),
+            blobs: vec![some_state(info)],
+            foreign_blob: other.map(some_state).unwrap_or_default(),
+            garbage: Box::new([0x5A5A_5A5A_5A5A_5A5A; 32]),
+            strings: strings(),
+            reference,
+            errors_since_check: 0,
+            stats: Stats::default(),
+            call_index: 0,
+            last_debug: None,
+        }
+    }
+
+    fn ctx(&self) -> String {
+        format!(
+            "{} seed {:#x} call {}",
+            self.info.model_identifier, self.seed, self.call_index
+        )
+    }
+
+    // ---- random arguments ----
+
+    fn real_for(&mut self, v: Option<&Var>) -> f64 {
+        let (lo, hi, start) = match v {
+            Some(v) => (
+                v.min.unwrap_or(-1e6),
+                v.max.unwrap_or(1e6),
+                match v.start {
+                    Start::Real(x) => x,
+                    _ => 0.0,
+                },
+            ),
+            None => (-1e6, 1e6, 0.0),
+        };
+        match self.rng.below(100) {
+            0..=39 => self.rng.uniform(lo, hi),
+            40..=54 => start,
+            55..=59 => lo,
+            60..=64 => hi,
+            65..=69 => lo - lo.abs() * 1e-3 - 1e-9,
+            70..=74 => hi + hi.abs() * 1e-3 + 1e-9,
+            75..=89 => self.rng.pick(&SPECIAL_REALS),
+            _ => {
+                let mag = 10f64.powf(self.rng.uniform(-300.0, 300.0));
+                if self.rng.chance(0.5) {
+                    mag
+                } else {
+                    -mag
+                }
+            }
+        }
+    }
+
+    fn int_for(&mut self, v: Option<&Var>) -> i32 {
+        let (lo, hi, start) = match v {
+            Some(v) => (
+                v.min.unwrap_or(-10.0) as i32,
+                v.max.unwrap_or(10.0) as i32,
+                match v.start {
+                    Start::Integer(x) => x,
+                    _ => 0,
+                },
+            ),
+            None => (-10, 10, 0),
+        };
+        match self.rng.below(10) {
+            0..=3 => lo + self.rng.below((hi - lo) as usize + 1) as i32,
+            4..=5 => start,
+            6 => lo.saturating_sub(1),
+            7 => hi.saturating_add(1),
+            _ => self.rng.pick(&SPECIAL_INTS),
+        }
+    }
+
+    /// A value reference: mostly one of `kind` (settable ones more often when `settable`).
+    fn vr(&mut self, kind: Kind, settable: bool) -> u32 {
+        let n = self.info.variables.len();
+        let of_kind: Vec<usize> = (0..n)
+            .filter(|&i| {
+                let v = &self.info.variables[i];
+                v.kind == kind
+                    && (!settable
+                        || matches!(
+                            v.causality,
+                            aerostat_fmu::variables::Causality::Parameter
+                                | aerostat_fmu::variables::Causality::Input
+                        ))
+            })
+            .collect();
+        match self.rng.below(20) {
+            0..=14 if !of_kind.is_empty() => self.rng.pick(&of_kind) as u32,
+            15..=16 => self.rng.below(n) as u32,
+            17 => (n + self.rng.below(3)) as u32,
+            18 => u32::MAX,
+            _ => self.rng.next() as u32,
+        }
+    }
+
+    fn vrs(&mut self, kind: Kind, settable: bool) -> Vec<u32> {
+        let nvr = match self.rng.below(10) {
+            0 => 0,
+            1..=6 => 1,
+            7..=8 => 2 + self.rng.below(3),
+            _ => 1 + self.rng.below(self.info.variables.len()),
+        };
+        (0..nvr).map(|_| self.vr(kind, settable)).collect()
+    }
+
+    fn var(&self, vr: u32) -> Option<&'static Var> {
+        self.info.variables.get(vr as usize)
+    }
+
+    /// Pointer of an array argument: null when empty (and now and then when not: an error
+    /// the FMU must catch).
+    fn arr<T>(&mut self, v: &[T]) -> *const T {
+        if v.is_empty() && self.rng.chance(0.7) || self.rng.chance(0.01) {
+            std::ptr::null()
+        } else {
+            v.as_ptr()
+        }
+    }
+    fn arr_mut<T>(&mut self, v: &mut [T]) -> *mut T {
+        if v.is_empty() && self.rng.chance(0.7) || self.rng.chance(0.01) {
+            std::ptr::null_mut()
+        } else {
+            v.as_mut_ptr()
+        }
+    }
+
+    fn garbage_ptr(&mut self) -> *mut std::ffi::c_void {
+        self.garbage.as_mut_ptr() as *mut std::ffi::c_void
+    }
+
+    /// A state argument: one of ours, null, or not a state of this FMU.
+    fn state_arg(&mut self) -> fmi2FMUstate {
+        match self.rng.below(20) {
+            0 => std::ptr::null_mut(),
+            1 => self.garbage_ptr(),
+            _ if !self.states.is_empty() => self.states[self.rng.below(self.states.len())],
+            _ => std::ptr::null_mut(),
+        }
+    }
+
+    fn bytes_arg(&mut self) -> Vec<u8> {
+        let base = if self.blobs.is_empty() {
+            Vec::new()
+        } else {
+            self.blobs[self.rng.below(self.blobs.len())].clone()
+        };
+        match self.rng.below(12) {
+            0..=3 => base,
+            4 => {
+                // flip a few bytes
+                let mut b = base;
+                for _ in 0..1 + self.rng.below(4) {
+                    if !b.is_empty() {
+                        let i = self.rng.below(b.len());
+                        b[i] ^= 1 + self.rng.below(255) as u8;
+                    }
+                }
+                b
+            }
+            5 => {
+                let mut b = base;
+                let n = self.rng.below(b.len() + 1);
+                b.truncate(n);
+                b
+            }
+            6 => {
+                let mut b = base;
+                for _ in 0..1 + self.rng.below(16) {
+                    b.push(self.rng.next() as u8);
+                }
+                b
+            }
+            7 => (0..self.rng.below(600))
+                .map(|_| self.rng.next() as u8)
+                .collect(),
+            8 => self.foreign_blob.clone(),
+            _ => {
+                // Corrupt the body, then forge the checksum: reaches the parser.
+                let mut b = base;
+                if b.len() > 16 {
+                    let body = b.len() - 8;
+                    for _ in 0..1 + self.rng.below(3) {
+                        // Avoid the magic and version (refused before the checksum).
+                        let i = 8 + self.rng.below(body - 8);
+                        b[i] = match self.rng.below(3) {
+                            0 => b[i] ^ (1 << self.rng.below(8)),
+                            1 => 0xff,
+                            _ => self.rng.next() as u8,
+                        };
+                    }
+                    let sum = fnv1a(&b[..body]);
+                    b[body..].copy_from_slice(&sum.to_le_bytes());
+                    self.stats.forged_states_tried += 1;
+                }
+                b
+            }
+        }
+    }
+
+    // ---- checks ----
+
+    fn check_status(
+        &mut self,
+        f: &'static str,
+        st: fmi2Status,
+        log: &[LogRecord],
+        errors_logged: bool,
+    ) {
+        let ctx = self.ctx();
+        self.stats.calls += 1;
+        let e = self.stats.per_function.entry(f).or_default();
+        e.0 += 1;
+        e.1 += (st == fmi2OK) as u64;
+        match st {
+            fmi2OK => self.stats.ok += 1,
+            fmi2Warning => self.stats.warning += 1,
+            fmi2Discard => self.stats.discard += 1,
+            fmi2Error => {
+                self.stats.error += 1;
+                self.errors_since_check += 1;
+                assert!(
+                    !errors_logged || log.iter().any(|r| r.status_code == fmi2Error as c_int),
+                    "{ctx}: {f} returned fmi2Error without logging an fmi2Error message; log: {log:?}"
+                );
+            }
+            fmi2Fatal | fmi2Pending => panic!("{ctx}: {f} returned {st:?}; log: {log:?}"),
+        }
+        for r in log {
+            assert!(
+                r.status().is_some() && r.status() != Some(fmi2Fatal),
+                "{ctx}: {f} logged {r:?}"
+            );
+        }
+    }
+
+    /// After errors: a fresh instance gives the reference run; now and then also an
+    /// errored instance after fmi2Reset.
+    fn check_recovery(&mut self) {
+        let mut s = fresh(self.info, "fresh-after-errors");
+        let snap = legal_run(&mut s);
+        assert_bit_identical(
+            &snap,
+            &self.reference,
+            &format!("{}: fresh instance after errors", self.ctx()),
+        );
+        self.stats.fresh_checks += 1;
+        if let Some(i) = (0..self.members.len()).find(|&i| self.members[i].good_resources) {
+            let ctx = self.ctx();
+            let m = &mut self.members[i];
+            m.slave.clear_log();
+            assert_eq!(m.slave.reset(), fmi2OK, "{ctx}: {:?}", m.slave.take_log());
+            // A parameter of a debug category that was switched is not part of the result.
+            let snap = legal_run(&mut m.slave);
+            assert_bit_identical(&snap, &self.reference, &format!("{ctx}: after fmi2Reset"));
+            m.slave.clear_log();
+            self.stats.reset_checks += 1;
+        }
+        self.errors_since_check = 0;
+    }
+
+    // ---- one call ----
+
+    fn instantiate(&mut self) {
+        if self.members.len() >= MAX_SLAVES {
+            let i = self.rng.below(self.members.len());
+            self.members.swap_remove(i); // fmi2FreeInstance
+            self.stats.calls += 1;
+        }
+        let good = self.rng.chance(0.85);
+        let mut opts = Options::with_resources("fuzz");
+        if !good {
+            match self.rng.below(10) {
+                0 => opts.instance_name = None,
+                1 => opts.instance_name = Some(String::new()),
+                2 => opts.instance_name = Some("%s%n %d 100% name".into()),
+                3 => opts.fmu_type = self.rng.pick(&[MODEL_EXCHANGE, 2, -1, i32::MAX]),
+                4 => opts.guid = Some(String::new()),
+                5 => opts.guid = Some(format!("{}x", guid(self.info))),
+                6 => opts.resource_location = None,
+                7 => opts.resource_location = Some("http://example.com/resources".into()),
+                8 => opts.resource_location = Some("file:///nonexistent%20dir/%7B".into()),
+                _ => opts.null_logger = true,
+            }
+        }
+        opts.logging_on = self.rng.chance(0.3);
+        let null_functions = self.rng.chance(0.01);
+        opts.null_functions = null_functions;
+        let null_logger = opts.null_logger;
+        let resources_ok = opts.resource_location.as_deref() == Some(&resources_uri()[..]);
+        self.stats.calls += 1;
+        match Slave::instantiate(self.info, opts) {
+            Ok(slave) => {
+                self.stats.ok += 1;
+                self.members.push(Member {
+                    slave,
+                    good_resources: resources_ok && !null_logger,
+                    errors_logged: !null_logger,
+                    has_logger: !null_logger,
+                })
+            }
+            Err(e) => {
+                self.stats.null_instantiations += 1;
+                if !null_functions && !null_logger {
+                    assert!(
+                        e.log.iter().any(|r| r.status_code == fmi2Error as c_int),
+                        "{}: fmi2Instantiate returned NULL without an error message",
+                        self.ctx()
+                    );
+                }
+            }
+        }
+    }
+
+    fn step(&mut self) {
+        self.call_index += 1;
+        // Inquiry functions and null components, on no instance.
+        match self.rng.below(1000) {
+            0..=4 => {
+                // SAFETY: static strings of the FMU.
+                unsafe {
+                    assert_eq!(CStr::from_ptr(fmi::fmi2GetTypesPlatform()), c"default");
+                    assert_eq!(CStr::from_ptr(fmi::fmi2GetVersion()), c"2.0");
+                }
+                self.stats.calls += 2;
+                return;
+            }
+            5..=9 => {
+                // SAFETY: a null component must be refused.
+                let st = unsafe {
+                    match self.rng.below(4) {
+                        0 => fmi::fmi2DoStep(std::ptr::null_mut(), 0.0, 1.0, 0),
+                        1 => fmi::fmi2Reset(std::ptr::null_mut()),
+                        2 => fmi::fmi2GetReal(
+                            std::ptr::null_mut(),
+                            std::ptr::null(),
+                            0,
+                            std::ptr::null_mut(),
+                        ),
+                        _ => {
+                            fmi::fmi2FreeInstance(std::ptr::null_mut());
+                            fmi2Error
+                        }
+                    }
+                };
+                assert_eq!(st, fmi2Error, "{}: null component", self.ctx());
+                self.stats.calls += 1;
+                self.stats.error += 1;
+                return;
+            }
+            10..=24 => return self.instantiate(),
+            25..=29 if !self.members.is_empty() => {
+                let i = self.rng.below(self.members.len());
+                self.members.swap_remove(i); // fmi2FreeInstance
+                self.stats.calls += 1;
+                return;
+            }
+            _ => {}
+        }
+        if self.members.is_empty() {
+            return self.instantiate();
+        }
+        let mi = self.rng.below(self.members.len());
+        let c = self.members[mi].slave.component();
+        self.members[mi].slave.clear_log();
+        self.last_debug = None;
+        let (name, st) = self.call(c);
+        let log = self.members[mi].slave.take_log();
+        let errors_logged = self.members[mi].errors_logged;
+        self.check_status(name, st, &log, errors_logged);
+        if let (fmi2OK, Some((on, cats))) = (st, self.last_debug.take()) {
+            let m = &mut self.members[mi];
+            let names_error = cats.iter().any(|c| c == "logStatusError");
+            if on && (cats.is_empty() || names_error) {
+                m.errors_logged = m.has_logger;
+            } else if !on && names_error {
+                m.errors_logged = false;
+            }
+        }
+        if st == fmi2Error
+            && self.errors_since_check > 0
+            && (self.stats.error <= 20 || self.rng.chance(0.002))
+        {
+            self.check_recovery();
+        }
+    }
+
+    /// One random FMI call on component `c`.
+    fn call(&mut self, c: fmi2Component) -> (&'static str, fmi2Status) {
+        let ctx = self.ctx();
+        // Weights: stepping and values most, lifecycle often, the rest now and then.
+        let f = self.rng.below(100);
+        // SAFETY: `c` is a live component of this FMU; every pointer passed is null or
+        // points to memory of the size the call is told (or larger).
+        unsafe {
+            match f {
+                0..=19 => {
+                    let mut t = [0.0];
+                    let time_st = fmi::fmi2GetReal(c, [0u32].as_ptr(), 1, t.as_mut_ptr());
+                    let cp = match self.rng.below(20) {
+                        0 => self.real_for(None),
+                        1 => t[0] + 1e-3,
+                        _ if time_st == fmi2OK => t[0],
+                        _ => 0.0,
+                    };
+                    let h = match self.rng.below(100) {
+                        0..=79 => 10f64.powf(self.rng.uniform(-3.0, 1.5)),
+                        80..=83 => 0.0,
+                        84..=87 => -self.rng.uniform(0.0, 10.0),
+                        88..=91 => self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                        92..=97 => self.rng.uniform(50.0, 500.0),
+                        98 => self.rng.pick(&[f64::MIN_POSITIVE, 1e-300, 5e-324]),
+                        _ => self.rng.pick(&[1e4, 1e6, 1e300, f64::MAX]),
+                    };
+                    (
+                        "fmi2DoStep",
+                        fmi::fmi2DoStep(c, cp, h, self.rng.below(3) as i32),
+                    )
+                }
+                20..=29 => {
+                    let vr = self.vrs(Kind::Real, false);
+                    let mut out = vec![f64::NAN; vr.len()];
+                    let (pv, po) = (self.arr(&vr), self.arr_mut(&mut out));
+                    let st = fmi::fmi2GetReal(c, pv, vr.len(), po);
+                    if st == fmi2OK {
+                        for (r, x) in vr.iter().zip(&out) {
+                            assert!(
+                                x.is_finite(),
+                                "{ctx}: fmi2GetReal answered fmi2OK with {} = {x}",
+                                self.var(*r).map_or("?", |v| v.name)
+                            );
+                        }
+                    }
+                    ("fmi2GetReal", st)
+                }
+                30..=39 => {
+                    let vr = self.vrs(Kind::Real, true);
+                    let val: Vec<f64> = vr
+                        .iter()
+                        .map(|&r| {
+                            let v = self.var(r);
+                            self.real_for(v)
+                        })
+                        .collect();
+                    let (pv, px) = (self.arr(&vr), self.arr(&val));
+                    ("fmi2SetReal", fmi::fmi2SetReal(c, pv, vr.len(), px))
+                }
+                40..=41 => {
+                    let vr = self.vrs(Kind::Integer, false);
+                    let mut out = vec![0; vr.len()];
+                    let (pv, po) = (self.arr(&vr), self.arr_mut(&mut out));
+                    ("fmi2GetInteger", fmi::fmi2GetInteger(c, pv, vr.len(), po))
+                }
+                42..=44 => {
+                    let vr = self.vrs(Kind::Integer, true);
+                    let val: Vec<i32> = vr
+                        .iter()
+                        .map(|&r| {
+                            let v = self.var(r);
+                            self.int_for(v)
+                        })
+                        .collect();
+                    let (pv, px) = (self.arr(&vr), self.arr(&val));
+                    ("fmi2SetInteger", fmi::fmi2SetInteger(c, pv, vr.len(), px))
+                }
+                45..=46 => {
+                    let vr = self.vrs(Kind::Boolean, false);
+                    let mut out = vec![-7; vr.len()];
+                    let (pv, po) = (self.arr(&vr), self.arr_mut(&mut out));
+                    let st = fmi::fmi2GetBoolean(c, pv, vr.len(), po);
+                    if st == fmi2OK {
+                        assert!(
+                            out.iter().all(|&b| b == 0 || b == 1),
+                            "{ctx}: fmi2GetBoolean answered {out:?}"
+                        );
+                    }
+                    ("fmi2GetBoolean", st)
+                }
+                47..=48 => {
+                    let vr = self.vrs(Kind::Boolean, true);
+                    let val: Vec<i32> = vr
+                        .iter()
+                        .map(|_| self.rng.pick(&[0, 1, 1, 0, 2, -1, i32::MIN]))
+                        .collect();
+                    let (pv, px) = (self.arr(&vr), self.arr(&val));
+                    ("fmi2SetBoolean", fmi::fmi2SetBoolean(c, pv, vr.len(), px))
+                }
+                49 => {
+                    let vr = self.vrs(Kind::String, false);
+                    let mut out = vec![std::ptr::null::<c_char>(); vr.len()];
+                    let (pv, po) = (self.arr(&vr), self.arr_mut(&mut out));
+                    let st = fmi::fmi2GetString(c, pv, vr.len(), po);
+                    if st == fmi2OK {
+                        for p in &out {
+                            assert!(!p.is_null(), "{ctx}: fmi2GetString gave a null string");
+                            let _ = CStr::from_ptr(*p).to_bytes().len();
+                        }
+                    }
+                    ("fmi2GetString", st)
+                }
+                50..=51 => {
+                    let vr = self.vrs(Kind::String, true);
+                    let mut val: Vec<fmi2String> = Vec::with_capacity(vr.len());
+                    for _ in 0..vr.len() {
+                        let p = if self.rng.chance(0.03) {
+                            std::ptr::null()
+                        } else {
+                            self.strings[self.rng.below(self.strings.len())].as_ptr()
+                        };
+                        val.push(p);
+                    }
+                    let (pv, px) = (self.arr(&vr), self.arr(&val));
+                    ("fmi2SetString", fmi::fmi2SetString(c, pv, vr.len(), px))
+                }
+                52..=55 => {
+                    let tol_def = self.rng.below(2) as i32;
+                    let tol = if self.rng.chance(0.6) {
+                        10f64.powf(self.rng.uniform(-12.0, -3.0))
+                    } else {
+                        self.real_for(None)
+                    };
+                    let start = if self.rng.chance(0.7) {
+                        0.0
+                    } else {
+                        self.real_for(None)
+                    };
+                    let stop_def = self.rng.below(2) as i32;
+                    let stop = if self.rng.chance(0.6) {
+                        start + self.rng.uniform(0.0, 5000.0)
+                    } else {
+                        self.real_for(None)
+                    };
+                    (
+                        "fmi2SetupExperiment",
+                        fmi::fmi2SetupExperiment(c, tol_def, tol, start, stop_def, stop),
+                    )
+                }
+                56..=61 => (
+                    "fmi2EnterInitializationMode",
+                    fmi::fmi2EnterInitializationMode(c),
+                ),
+                62..=67 => (
+                    "fmi2ExitInitializationMode",
+                    fmi::fmi2ExitInitializationMode(c),
+                ),
+                68 => ("fmi2Terminate", fmi::fmi2Terminate(c)),
+                69..=70 => ("fmi2Reset", fmi::fmi2Reset(c)),
+                71 => {
+                    let cats: Vec<&CString> = (0..self.rng.below(4))
+                        .map(|_| &self.strings[self.rng.below(self.strings.len())])
+                        .collect();
+                    let mut ptrs: Vec<fmi2String> = cats.iter().map(|s| s.as_ptr()).collect();
+                    if !ptrs.is_empty() && self.rng.chance(0.1) {
+                        ptrs[0] = std::ptr::null();
+                    }
+                    let on = self.rng.pick(&[0, 1, 2]);
+                    self.last_debug = Some((
+                        on != 0,
+                        cats.iter()
+                            .map(|s| s.to_string_lossy().into_owned())
+                            .collect(),
+                    ));
+                    let p = self.arr(&ptrs);
+                    (
+                        "fmi2SetDebugLogging",
+                        fmi::fmi2SetDebugLogging(c, on, ptrs.len(), p),
+                    )
+                }
+                72..=75 => {
+                    // GetFMUstate: a new state, over an existing one, or bad pointers.
+                    match self.rng.below(10) {
+                        0 => (
+                            "fmi2GetFMUstate",
+                            fmi::fmi2GetFMUstate(c, std::ptr::null_mut()),
+                        ),
+                        1 => {
+                            let mut p = self.garbage_ptr();
+                            let st = fmi::fmi2GetFMUstate(c, &mut p);
+                            assert_eq!(p, self.garbage_ptr(), "{ctx}");
+                            ("fmi2GetFMUstate", st)
+                        }
+                        2..=4 if !self.states.is_empty() => {
+                            let i = self.rng.below(self.states.len());
+                            let mut p = self.states[i];
+                            let st = fmi::fmi2GetFMUstate(c, &mut p);
+                            assert_eq!(p, self.states[i], "{ctx}: the state pointer moved");
+                            ("fmi2GetFMUstate", st)
+                        }
+                        _ => {
+                            let mut p: fmi2FMUstate = std::ptr::null_mut();
+                            let st = fmi::fmi2GetFMUstate(c, &mut p);
+                            if st == fmi2OK {
+                                assert!(!p.is_null(), "{ctx}");
+                                self.push_state(c, p);
+                            } else {
+                                assert!(p.is_null(), "{ctx}");
+                            }
+                            ("fmi2GetFMUstate", st)
+                        }
+                    }
+                }
+                76..=79 => {
+                    let s = self.state_arg();
+                    ("fmi2SetFMUstate", fmi::fmi2SetFMUstate(c, s))
+                }
+                80..=81 => {
+                    // FreeFMUstate of one of ours, of null, or a null pointer.
+                    match self.rng.below(6) {
+                        0 => (
+                            "fmi2FreeFMUstate",
+                            fmi::fmi2FreeFMUstate(c, std::ptr::null_mut()),
+                        ),
+                        1 => {
+                            let mut p: fmi2FMUstate = std::ptr::null_mut();
+                            ("fmi2FreeFMUstate", fmi::fmi2FreeFMUstate(c, &mut p))
+                        }
+                        2 => {
+                            let mut p = self.garbage_ptr();
+                            ("fmi2FreeFMUstate", fmi::fmi2FreeFMUstate(c, &mut p))
+                        }
+                        _ if !self.states.is_empty() => {
+                            let i = self.rng.below(self.states.len());
+                            let mut p = self.states[i];
+                            let st = fmi::fmi2FreeFMUstate(c, &mut p);
+                            if st == fmi2OK {
+                                assert!(p.is_null(), "{ctx}: FreeFMUstate did not null it");
+                                self.states.swap_remove(i);
+                            }
+                            ("fmi2FreeFMUstate", st)
+                        }
+                        _ => (
+                            "fmi2FreeFMUstate",
+                            fmi::fmi2FreeFMUstate(c, std::ptr::null_mut()),
+                        ),
+                    }
+                }
+                82..=83 => {
+                    let s = self.state_arg();
+                    let mut size = usize::MAX;
+                    let p = if self.rng.chance(0.05) {
+                        std::ptr::null_mut()
+                    } else {
+                        &mut size as *mut usize
+                    };
+                    (
+                        "fmi2SerializedFMUstateSize",
+                        fmi::fmi2SerializedFMUstateSize(c, s, p),
+                    )
+                }
+                84..=86 => {
+                    let s = self.state_arg();
+                    let mut size = 0usize;
+                    let size_st = fmi::fmi2SerializedFMUstateSize(c, s, &mut size);
+                    let n = match self.rng.below(8) {
+                        _ if size_st != fmi2OK => self.rng.below(64),
+                        0 => size.saturating_sub(1 + self.rng.below(8)),
+                        1 => size + self.rng.below(8),
+                        2 => 0,
+                        _ => size,
+                    };
+                    let mut buf = vec![0u8; n];
+                    let p = self.arr_mut(&mut buf) as *mut fmi2Byte;
+                    let st = fmi::fmi2SerializeFMUstate(c, s, p, n);
+                    if st == fmi2OK && size_st == fmi2OK {
+                        buf.truncate(size);
+                        if self.blobs.len() >= MAX_BLOBS {
+                            let i = self.rng.below(self.blobs.len());
+                            self.blobs.swap_remove(i);
+                        }
+                        self.blobs.push(buf);
+                    }
+                    ("fmi2SerializeFMUstate", st)
+                }
+                87..=90 => {
+                    let forged_before = self.stats.forged_states_tried;
+                    let bytes = self.bytes_arg();
+                    let forged = self.stats.forged_states_tried > forged_before;
+                    let mut p: fmi2FMUstate = std::ptr::null_mut();
+                    let pp = if self.rng.chance(0.03) {
+                        std::ptr::null_mut()
+                    } else {
+                        &mut p as *mut fmi2FMUstate
+                    };
+                    let size = if bytes.is_empty() && self.rng.chance(0.3) {
+                        self.rng.below(16)
+                    } else {
+                        bytes.len()
+                    };
+                    let bp = if bytes.is_empty() {
+                        std::ptr::null()
+                    } else {
+                        bytes.as_ptr() as *const fmi2Byte
+                    };
+                    let st = fmi::fmi2DeSerializeFMUstate(c, bp, size, pp);
+                    if st == fmi2OK {
+                        assert!(!p.is_null(), "{ctx}");
+                        if forged {
+                            self.stats.forged_states_accepted += 1;
+                        }
+                        self.push_state(c, p);
+                    } else {
+                        assert!(p.is_null(), "{ctx}: a refused state was made");
+                    }
+                    ("fmi2DeSerializeFMUstate", st)
+                }
+                91 => {
+                    let vu = self.vrs(Kind::Real, false);
+                    let vk = self.vrs(Kind::Real, true);
+                    let dv = vec![1.0; vk.len()];
+                    let mut out = vec![0.0; vu.len()];
+                    let (pu, pk, pd, po) = (
+                        self.arr(&vu),
+                        self.arr(&vk),
+                        self.arr(&dv),
+                        self.arr_mut(&mut out),
+                    );
+                    (
+                        "fmi2GetDirectionalDerivative",
+                        fmi::fmi2GetDirectionalDerivative(c, pu, vu.len(), pk, vk.len(), pd, po),
+                    )
+                }
+                92 => {
+                    let vr = self.vrs(Kind::Real, true);
+                    let order = vec![1; vr.len()];
+                    let val = vec![0.5; vr.len()];
+                    let (pv, po, px) = (self.arr(&vr), self.arr(&order), self.arr(&val));
+                    (
+                        "fmi2SetRealInputDerivatives",
+                        fmi::fmi2SetRealInputDerivatives(c, pv, vr.len(), po, px),
+                    )
+                }
+                93 => {
+                    let vr = self.vrs(Kind::Real, false);
+                    let order = vec![1; vr.len()];
+                    let mut val = vec![0.0; vr.len()];
+                    let (pv, po, px) = (self.arr(&vr), self.arr(&order), self.arr_mut(&mut val));
+                    (
+                        "fmi2GetRealOutputDerivatives",
+                        fmi::fmi2GetRealOutputDerivatives(c, pv, vr.len(), po, px),
+                    )
+                }
+                94 => ("fmi2CancelStep", fmi::fmi2CancelStep(c)),
+                _ => {
+                    let kind = self.rng.pick(&[-1, 0, 1, 2, 2, 3, 3, 4, 1000, i32::MIN]);
+                    let null = self.rng.chance(0.05);
+                    match self.rng.below(5) {
+                        0 => {
+                            let mut v = fmi2OK;
+                            let p = if null { std::ptr::null_mut() } else { &mut v };
+                            ("fmi2GetStatus", fmi::fmi2GetStatus(c, kind, p))
+                        }
+                        1 => {
+                            let mut v = f64::NAN;
+                            let p = if null { std::ptr::null_mut() } else { &mut v };
+                            let st = fmi::fmi2GetRealStatus(c, kind, p);
+                            if st == fmi2OK {
+                                assert!(v.is_finite(), "{ctx}: fmi2GetRealStatus = {v}");
+                            }
+                            ("fmi2GetRealStatus", st)
+                        }
+                        2 => {
+                            let mut v = 0;
+                            let p = if null { std::ptr::null_mut() } else { &mut v };
+                            (
+                                "fmi2GetIntegerStatus",
+                                fmi::fmi2GetIntegerStatus(c, kind, p),
+                            )
+                        }
+                        3 => {
+                            let mut v = -1;
+                            let p = if null { std::ptr::null_mut() } else { &mut v };
+                            let st = fmi::fmi2GetBooleanStatus(c, kind, p);
+                            if st == fmi2OK {
+                                assert!(v == 0 || v == 1, "{ctx}: fmi2GetBooleanStatus = {v}");
+                            }
+                            ("fmi2GetBooleanStatus", st)
+                        }
+                        _ => {
+                            let mut v: fmi2String = std::ptr::null();
+                            let p = if null { std::ptr::null_mut() } else { &mut v };
+                            ("fmi2GetStringStatus", fmi::fmi2GetStringStatus(c, kind, p))
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn push_state(&mut self, c: fmi2Component, p: fmi2FMUstate) {
+        if self.states.len() >= MAX_STATES {
+            let i = self.rng.below(self.states.len());
+            let mut old = self.states.swap_remove(i);
+            // SAFETY: a state of this FMU, freed once.
+            let st = unsafe { fmi::fmi2FreeFMUstate(c, &mut old) };
+            // The instance may be in a state that refuses it (never: FreeFMUstate is
+            // allowed in every state but stepInProgress and fatal).
+            assert_eq!(st, fmi2OK, "{}: FreeFMUstate", self.ctx());
+            self.stats.calls += 1;
+        }
+        self.states.push(p);
+    }
+
+    fn finish(mut self) -> Stats {
+        self.check_recovery();
+        // Free every state through a fresh instance, then the instances.
+        let s = fresh(self.info, "cleanup");
+        for mut p in std::mem::take(&mut self.states) {
+            // SAFETY: states of this FMU, each freed once.
+            assert_eq!(
+                unsafe { fmi::fmi2FreeFMUstate(s.component(), &mut p) },
+                fmi2OK
+            );
+        }
+        drop(s);
+        self.members.clear();
+        std::mem::take(&mut self.stats)
+    }
+}
+
+fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name)
+        .ok()
+        .map(|v| {
+            let v = v.trim().replace('_', "");
+            match v.strip_prefix("0x") {
+                Some(h) => u64::from_str_radix(h, 16),
+                None => v.parse(),
+            }
+            .unwrap_or_else(|e| panic!("{name}={v}: {e}"))
+        })
+        .unwrap_or(default)
+}
+
+#[test]
+fn random_call_sequences_through_the_c_abi_never_crash_and_errors_are_logged() {
+    let calls = env_u64("FUZZ_CALLS", DEFAULT_CALLS);
+    let seed = env_u64("FUZZ_SEED", DEFAULT_SEED);
+    let handles: Vec<_> = aerostat_fmu::models::all()
+        .into_iter()
+        .map(|info| {
+            std::thread::spawn(move || {
+                let t0 = Instant::now();
+                let mut f = Fuzzer::new(info, seed);
+                while f.stats.calls < calls {
+                    f.step();
+                }
+                let stats = f.finish();
+                (info.model_identifier, stats, t0.elapsed())
+            })
+        })
+        .collect();
+    let mut failed = Vec::new();
+    let mut per_function = Vec::new();
+    for h in handles {
+        match h.join() {
+            Ok((id, s, dt)) => {
+                per_function.push((id, s.per_function.clone()));
+                println!(
+                "fuzz {id}: {} calls in {:.2} s (seed {seed:#x}): {} OK, {} warning, {} discard, \
+                 {} error (each logged), {} instantiations refused; {} forged states tried, \
+                 {} accepted; {} fresh-instance and {} reset checks bit-identical",
+                s.calls,
+                dt.as_secs_f64(),
+                s.ok,
+                s.warning,
+                s.discard,
+                s.error,
+                s.null_instantiations,
+                s.forged_states_tried,
+                s.forged_states_accepted,
+                s.fresh_checks,
+                s.reset_checks
+            )
+            }
+            Err(e) => failed.push(
+                e.downcast_ref::<String>()
+                    .cloned()
+                    .unwrap_or_else(|| "panic".into()),
+            ),
+        }
+    }
+    assert!(failed.is_empty(), "{}", failed.join("\n"));
+    for (id, s) in &per_function {
+        println!("fuzz {id}, per function (calls, fmi2OK): {s:?}");
+    }
+    assert_eq!(
+        MISROUTED_LOG_CALLS.load(std::sync::atomic::Ordering::SeqCst),
+        0,
+        "the logger was called without the instance's componentEnvironment"
+    );
+}
