@@ -1,0 +1,364 @@
+//! Bad values for every Real and Integer parameter and input of every model, generated
+//! from the variable tables (a new variable is covered without touching this file).
+//!
+//! Out of [min, max] or non-finite: fmi2Error, a message naming the variable, the value and
+//! the range, and nothing stored (the serialized FMU state is byte-identical before and
+//! after). Inside (min, max, and zero when the range holds it): fmi2OK; the instance then
+//! initializes, or refuses in fmi2ExitInitializationMode with a message naming a variable;
+//! when it initializes, the value reads back bit for bit.
+//!
+//! The tables' ranges also appear, exactly, in each modelDescription.xml.
+
+mod common;
+
+use aerostat_fmu::fmi2::types::fmi2Status::*;
+use aerostat_fmu::fmi2::types::*;
+use aerostat_fmu::fmi2::State;
+use aerostat_fmu::model::ModelInfo;
+use aerostat_fmu::variables::{Causality, Kind, Var};
+use common::*;
+
+/// The largest double below x (x finite, not the most negative).
+fn next_down(x: f64) -> f64 {
+    if x == 0.0 {
+        return -f64::from_bits(1);
+    }
+    let b = x.to_bits();
+    f64::from_bits(if x > 0.0 { b - 1 } else { b + 1 })
+}
+fn next_up(x: f64) -> f64 {
+    -next_down(-x)
+}
+
+fn settable_reals(info: &ModelInfo) -> Vec<(u32, &'static Var)> {
+    info.variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.kind == Kind::Real && matches!(v.causality, Causality::Parameter | Causality::Input)
+        })
+        .map(|(i, v)| (i as u32, v))
+        .collect()
+}
+
+fn settable_integers(info: &ModelInfo) -> Vec<(u32, &'static Var)> {
+    info.variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.kind == Kind::Integer && v.causality == Causality::Parameter)
+        .map(|(i, v)| (i as u32, v))
+        .collect()
+}
+
+fn slave(info: &'static ModelInfo, name: &str) -> Slave {
+    Slave::instantiate(info, Options::with_resources(name))
+        .unwrap_or_else(|e| panic!("fmi2Instantiate: {:?}", e.log))
+}
+
+/// The whole instance as bytes (values included): equal bytes, nothing was stored.
+fn state_bytes(s: &mut Slave) -> Vec<u8> {
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(s.get_fmu_state(&mut st), fmi2OK, "{:?}", s.log());
+    let b = s.serialize_fmu_state(st).expect("serialize");
+    assert_eq!(s.free_fmu_state(&mut st), fmi2OK);
+    b
+}
+
+/// Brings a fresh instance to `state` (instantiated, initializationMode, stepComplete).
+fn in_state(info: &'static ModelInfo, state: State) -> Slave {
+    let mut s = slave(info, "bad-inputs");
+    if state != State::Instantiated {
+        assert_eq!(s.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(s.enter_initialization_mode(), fmi2OK);
+    }
+    if state == State::StepComplete {
+        assert_eq!(s.exit_initialization_mode(), fmi2OK, "{:?}", s.log());
+    }
+    s
+}
+
+/// Bad Real values of `v`: (what, value).
+fn bad_reals(v: &Var) -> Vec<(&'static str, f64)> {
+    let mut bad = vec![
+        ("NaN", f64::NAN),
+        ("+inf", f64::INFINITY),
+        ("-inf", f64::NEG_INFINITY),
+    ];
+    if let Some(lo) = v.min {
+        bad.push(("just below min", next_down(lo)));
+        bad.push(("far below min", lo - 1.0 - 10.0 * lo.abs()));
+    }
+    if let Some(hi) = v.max {
+        bad.push(("just above max", next_up(hi)));
+        bad.push(("far above max", hi + 1.0 + 10.0 * hi.abs()));
+    }
+    if v.min.is_some_and(|lo| 0.0 < lo) || v.max.is_some_and(|hi| 0.0 > hi) {
+        bad.push(("zero", 0.0));
+    }
+    bad
+}
+
+fn good_reals(v: &Var) -> Vec<(&'static str, f64)> {
+    let mut good = Vec::new();
+    if let Some(lo) = v.min {
+        good.push(("min", lo));
+    }
+    if let Some(hi) = v.max {
+        good.push(("max", hi));
+    }
+    if v.min.map_or(true, |lo| lo <= 0.0) && v.max.map_or(true, |hi| hi >= 0.0) {
+        good.push(("zero", 0.0));
+    }
+    good.dedup_by(|a, b| a.1.to_bits() == b.1.to_bits());
+    good
+}
+
+fn states_for(v: &Var) -> Vec<State> {
+    [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+    ]
+    .into_iter()
+    .filter(|&st| v.settable_in(st))
+    .collect()
+}
+
+/// Asserts the refusal of a bad value: fmi2Error, message with name, value and range,
+/// nothing stored.
+fn assert_refused(
+    s: &mut Slave,
+    what: &str,
+    set: impl FnOnce(&mut Slave) -> Status,
+    v: &Var,
+    shown: &str,
+) {
+    let before = state_bytes(s);
+    s.clear_log();
+    let st = set(s);
+    assert_eq!(st, fmi2Error, "{}: {what}", v.name);
+    let lo = v.min.map_or("-inf".to_string(), |x| {
+        if v.kind == Kind::Integer {
+            format!("{}", x as i64)
+        } else {
+            format!("{x}")
+        }
+    });
+    let hi = v.max.map_or("+inf".to_string(), |x| {
+        if v.kind == Kind::Integer {
+            format!("{}", x as i64)
+        } else {
+            format!("{x}")
+        }
+    });
+    s.assert_error_logged(&[v.name, &format!("= {shown}"), &format!("[{lo}, {hi}]")]);
+    assert_eq!(state_bytes(s), before, "{}: {what} was stored", v.name);
+}
+
+#[test]
+fn bad_real_and_integer_values_are_refused_with_name_value_and_range_and_not_stored() {
+    let mut tried = 0usize;
+    let mut accepted = 0usize;
+    let mut refused_at_init = Vec::new();
+    let mut stepped_badly = Vec::new();
+    for info in aerostat_fmu::models::all() {
+        let mut n_model = 0;
+        // One instance per state, reused: refused values leave it unchanged.
+        let mut slaves: Vec<(State, Slave)> = [
+            State::Instantiated,
+            State::InitializationMode,
+            State::StepComplete,
+        ]
+        .into_iter()
+        .map(|st| (st, in_state(info, st)))
+        .collect();
+        for (vr, v) in settable_reals(info) {
+            for state in states_for(v) {
+                let s = &mut slaves.iter_mut().find(|(st, _)| *st == state).unwrap().1;
+                for (what, x) in bad_reals(v) {
+                    let what = format!("{what} ({x}) in {}", state.name());
+                    assert_refused(
+                        s,
+                        &what,
+                        |s| s.set_reals_vr(&[vr], &[x]),
+                        v,
+                        &format!("{x}"),
+                    );
+                    n_model += 1;
+                }
+            }
+            for (what, x) in good_reals(v) {
+                // Set in instantiated, then initialize.
+                let mut s = slave(info, "good");
+                assert_eq!(
+                    s.set_reals_vr(&[vr], &[x]),
+                    fmi2OK,
+                    "{} = {x} ({what}): {:?}",
+                    v.name,
+                    s.log()
+                );
+                accepted += 1;
+                assert_eq!(s.setup_experiment(None, 0.0, None), fmi2OK);
+                assert_eq!(s.enter_initialization_mode(), fmi2OK);
+                s.clear_log();
+                match s.exit_initialization_mode() {
+                    fmi2OK => {
+                        let (st, got) = s.get_reals_vr(&[vr]);
+                        assert_eq!(st, fmi2OK);
+                        assert_eq!(got[0].to_bits(), x.to_bits(), "{} read back", v.name);
+                        // One step: completed with finite outputs, or refused with a message.
+                        s.clear_log();
+                        match s.do_step(0.0, 1.0) {
+                            fmi2OK => {
+                                let reals = vrs_where(info, |w| w.kind == Kind::Real);
+                                let (st, xs) = s.get_reals_vr(&reals);
+                                assert_eq!(st, fmi2OK);
+                                assert!(
+                                    xs.iter().all(|x| x.is_finite()),
+                                    "{} = {x}: {xs:?}",
+                                    v.name
+                                );
+                            }
+                            st => {
+                                assert!(
+                                    st == fmi2Discard || st == fmi2Error,
+                                    "{} = {x}: {st:?}",
+                                    v.name
+                                );
+                                let log = s.take_log();
+                                assert!(
+                                    !log.is_empty(),
+                                    "{} = {x}: {st:?} without a message",
+                                    v.name
+                                );
+                                stepped_badly.push(format!(
+                                    "{}.{} = {x}: {st:?} {}",
+                                    info.model_identifier,
+                                    v.name,
+                                    log.last().map_or("", |r| r.message.as_str())
+                                ));
+                            }
+                        }
+                    }
+                    fmi2Error => {
+                        let log = s.take_log();
+                        let named = log.iter().any(|r| {
+                            r.status_code == fmi2Error as i32
+                                && r.message.contains("fmi2ExitInitializationMode")
+                                && info.variables.iter().any(|w| r.message.contains(w.name))
+                        });
+                        assert!(
+                            named,
+                            "{} = {x} ({what}) refused at initialization without naming a variable: {log:?}",
+                            v.name
+                        );
+                        refused_at_init.push(format!(
+                            "{}.{} = {x}: {}",
+                            info.model_identifier,
+                            v.name,
+                            log.last().map_or("", |r| r.message.as_str())
+                        ));
+                    }
+                    st => panic!("{} = {x} ({what}): ExitInitializationMode {st:?}", v.name),
+                }
+            }
+        }
+        for (vr, v) in settable_integers(info) {
+            let (lo, hi) = (v.min.unwrap() as i32, v.max.unwrap() as i32);
+            let mut bad = vec![i32::MIN, i32::MAX];
+            bad.extend(lo.checked_sub(1));
+            bad.extend(hi.checked_add(1));
+            for state in states_for(v) {
+                let s = &mut slaves.iter_mut().find(|(st, _)| *st == state).unwrap().1;
+                for &x in &bad {
+                    let what = format!("{x} in {}", state.name());
+                    assert_refused(
+                        s,
+                        &what,
+                        |s| s.set_integers_vr(&[vr], &[x]),
+                        v,
+                        &format!("{x}"),
+                    );
+                    n_model += 1;
+                }
+                for x in [lo, hi] {
+                    let before = state_bytes(s);
+                    assert_eq!(s.set_integers_vr(&[vr], &[x]), fmi2OK, "{} = {x}", v.name);
+                    accepted += 1;
+                    // Undo, so that the shared instance keeps its start values.
+                    let start = match v.start {
+                        aerostat_fmu::variables::Start::Integer(x0) => x0,
+                        _ => unreachable!(),
+                    };
+                    assert_eq!(s.set_integers_vr(&[vr], &[start]), fmi2OK);
+                    assert_eq!(state_bytes(s), before);
+                }
+            }
+        }
+        for (_, s) in &mut slaves {
+            // The refusals left every instance usable.
+            s.clear_log();
+        }
+        let (_, mut done) = slaves.pop().unwrap();
+        done.step_until(4.0, 2.0);
+        println!(
+            "{}: {n_model} bad values refused (Real and Integer parameters and inputs, every state where settable)",
+            info.model_identifier
+        );
+        tried += n_model;
+    }
+    println!(
+        "bad inputs: {tried} refused, {accepted} in-range values accepted; {} in-range values refused at initialization (with a message naming a variable):",
+        refused_at_init.len()
+    );
+    for r in &refused_at_init {
+        println!("  {r}");
+    }
+    println!(
+        "{} in-range values initialized but their first 1 s step was not completed:",
+        stepped_badly.len()
+    );
+    for r in &stepped_badly {
+        println!("  {r}");
+    }
+    assert!(tried > 100, "only {tried} bad values tried");
+}
+
+/// Attribute `attr` of the first element after `<ScalarVariable name="NAME"`.
+fn xml_attr(xml: &str, name: &str, attr: &str) -> Option<String> {
+    let at = xml.find(&format!("<ScalarVariable name=\"{name}\""))?;
+    let rest = &xml[at..];
+    let end = rest.find("</ScalarVariable>")?;
+    let block = &rest[..end];
+    let type_el = &block[block.find(">\n")? + 2..];
+    let key = format!(" {attr}=\"");
+    let i = type_el.find(&key)? + key.len();
+    let j = type_el[i..].find('"')?;
+    Some(type_el[i..i + j].to_string())
+}
+
+#[test]
+fn the_tables_ranges_are_in_the_model_descriptions() {
+    let mut checked = 0;
+    for info in aerostat_fmu::models::all() {
+        let xml = aerostat_fmu::xml::model_description(info);
+        for v in info.variables {
+            for (attr, bound) in [("min", v.min), ("max", v.max)] {
+                let got = xml_attr(&xml, v.name, attr);
+                match bound {
+                    None => assert_eq!(got, None, "{}: {attr} without a bound", v.name),
+                    Some(b) => {
+                        let got = got.unwrap_or_else(|| panic!("{}: no {attr}", v.name));
+                        let x: f64 = got
+                            .parse()
+                            .unwrap_or_else(|e| panic!("{}: {attr}=\"{got}\": {e}", v.name));
+                        assert_eq!(x.to_bits(), b.to_bits(), "{}: {attr}", v.name);
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    println!("{checked} min/max attributes match the variable tables");
+    assert!(checked > 50);
+}
