@@ -1,0 +1,99 @@
+//! Instances on eight threads at once, each with its own parameters, give results
+//! bit-identical to the same runs made one after another on one thread: no global mutable
+//! state in the FMU (checklist: "many instances in one process, calls to different
+//! instances from different threads"). Every Real, Integer and Boolean variable is
+//! compared by bits after every communication step.
+
+mod common;
+
+use aerostat_fmu::model::ModelInfo;
+use common::*;
+use std::sync::{Arc, Barrier};
+
+const THREADS: usize = 8;
+const STEP: f64 = 5.0;
+const END: f64 = 600.0;
+
+/// The parameters of run `k` of a model: different helium masses, hole counts, wind.
+fn params(info: &ModelInfo, k: usize) -> Vec<(&'static str, Param)> {
+    let has = |n: &str| info.variables.iter().any(|v| v.name == n);
+    let mut p = Vec::new();
+    if has("initial_helium_mass") {
+        p.push(("initial_helium_mass", Param::Real(2.3 + 0.05 * k as f64)));
+    }
+    if has("holes_bottom") {
+        p.push(("holes_bottom", Param::Integer(k as i32 % 6)));
+        p.push(("holes_top", Param::Integer((k as i32 / 2) % 3)));
+    }
+    if has("detection_delay") {
+        p.push(("detection_delay", Param::Real(5.0 + k as f64)));
+    }
+    p
+}
+
+/// A run: snapshots after every step.
+fn run(info: &'static ModelInfo, k: usize, start: Option<&Barrier>) -> Vec<Snapshot> {
+    let mut s = Slave::instantiate(info, Options::with_resources(&format!("run{k}")))
+        .unwrap_or_else(|e| panic!("{:?}", e.log));
+    if let Some(b) = start {
+        b.wait();
+    }
+    s.initialize_with(&params(info, k));
+    let mut out = vec![s.snapshot()];
+    let mut t = 0.0;
+    while t < END {
+        assert_eq!(
+            s.do_step(t, STEP),
+            aerostat_fmu::fmi2::types::fmi2Status::fmi2OK
+        );
+        t += STEP;
+        out.push(s.snapshot());
+    }
+    out
+}
+
+#[test]
+fn eight_threads_give_bit_identical_results_to_sequential_runs() {
+    let mut compared = 0;
+    for info in aerostat_fmu::models::all() {
+        let sequential: Vec<Vec<Snapshot>> = (0..THREADS).map(|k| run(info, k, None)).collect();
+        let barrier = Arc::new(Barrier::new(THREADS));
+        let handles: Vec<_> = (0..THREADS)
+            .map(|k| {
+                let b = Arc::clone(&barrier);
+                std::thread::spawn(move || run(info, k, Some(&b)))
+            })
+            .collect();
+        let parallel: Vec<Vec<Snapshot>> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+        for k in 0..THREADS {
+            assert_eq!(sequential[k].len(), parallel[k].len());
+            for (i, (a, b)) in sequential[k].iter().zip(&parallel[k]).enumerate() {
+                assert_bit_identical(
+                    a,
+                    b,
+                    &format!("{} run {k}, step {i}", info.model_identifier),
+                );
+                compared += 1;
+            }
+        }
+        // The parameters made the runs differ from each other.
+        let finals: Vec<u64> = sequential
+            .iter()
+            .map(|r| r.last().unwrap().real("altitude").to_bits())
+            .collect();
+        let mut distinct = finals.clone();
+        distinct.sort_unstable();
+        distinct.dedup();
+        assert!(
+            distinct.len() > THREADS / 2,
+            "{}: runs barely differ",
+            info.model_identifier
+        );
+        println!(
+            "{}: {THREADS} threads x {} steps of {STEP} s, every variable bit-identical to the sequential runs",
+            info.model_identifier,
+            sequential[0].len() - 1
+        );
+    }
+    println!("{compared} snapshots compared");
+}
