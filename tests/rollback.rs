@@ -1,0 +1,290 @@
+//! Rollback with FMU states, for every model:
+//! - states taken at random (seeded) communication points of one run and restored, in a
+//!   random order, continue bit-identically to the original run;
+//! - a serialized state restored in another instance (without resources: the state is
+//!   self-contained) continues identically;
+//! - the same in another process: this test binary re-runs itself in child mode
+//!   (`ROLLBACK_CHILD=<dir>`), the child deserializes the bytes from a file, continues the
+//!   run and writes every variable's bits to a file that the parent compares;
+//! - a state of one model is refused by an instance of another model (GUID check).
+
+mod common;
+
+use aerostat_fmu::fmi2::types::fmi2Status::*;
+use aerostat_fmu::fmi2::types::*;
+use aerostat_fmu::model::ModelInfo;
+use common::*;
+use std::path::{Path, PathBuf};
+
+const STEP: f64 = 5.0;
+const END: f64 = 900.0;
+const STATES_PER_MODEL: usize = 12;
+const SEED: u64 = 0x0B5E_55ED_2024_0005;
+
+struct Rng(u64);
+impl Rng {
+    /// SplitMix64.
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+fn slave(info: &'static ModelInfo, name: &str) -> Slave {
+    Slave::instantiate(info, Options::with_resources(name))
+        .unwrap_or_else(|e| panic!("{:?}", e.log))
+}
+
+/// Parameters that make the run eventful (BreakawayAerostat: holes open during it).
+fn setup(s: &mut Slave) {
+    if s.info.variables.iter().any(|v| v.name == "holes_top") {
+        assert_eq!(s.set_integer("holes_top", 2), fmi2OK);
+    }
+    s.initialize(0.0, Some(END));
+}
+
+/// Steps from step index `from` to the end; the snapshot after each step.
+fn continue_run(s: &mut Slave, from: usize) -> Vec<Snapshot> {
+    let n = (END / STEP).round() as usize;
+    (from..n)
+        .map(|i| {
+            let t = i as f64 * STEP;
+            assert_eq!(s.do_step(t, STEP), fmi2OK, "step at {t}: {:?}", s.log());
+            s.snapshot()
+        })
+        .collect()
+}
+
+fn compare(a: &[Snapshot], b: &[Snapshot], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}");
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        assert_bit_identical(x, y, &format!("{what}, step {i}"));
+    }
+}
+
+/// A snapshot as text: one line per variable with the bits of its value.
+fn snapshot_text(s: &Snapshot) -> String {
+    s.0.iter()
+        .map(|(n, v)| match v {
+            Value::Real(x) => format!("{n} R {:016x}\n", x.to_bits()),
+            Value::Integer(x) => format!("{n} I {x}\n"),
+            Value::Boolean(x) => format!("{n} B {x}\n"),
+            Value::String(x) => format!("{n} S {x:?}\n"),
+        })
+        .collect()
+}
+
+fn run_text(run: &[Snapshot]) -> String {
+    run.iter()
+        .map(|s| snapshot_text(s) + "--\n")
+        .collect::<String>()
+}
+
+fn scratch_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("aerostat-rollback-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn states_restore_bit_identically_in_this_and_another_instance() {
+    let mut rng = Rng(SEED);
+    let mut restored = 0;
+    for info in aerostat_fmu::models::all() {
+        let n = (END / STEP).round() as usize;
+        // Random step indices (sorted, distinct) at which states are taken.
+        let mut at: Vec<usize> = (0..STATES_PER_MODEL).map(|_| rng.below(n)).collect();
+        at.sort_unstable();
+        at.dedup();
+        let mut s = slave(info, "original");
+        setup(&mut s);
+        let mut reference = Vec::new();
+        let mut states = Vec::new();
+        for i in 0..n {
+            if at.contains(&i) {
+                let mut st: fmi2FMUstate = std::ptr::null_mut();
+                assert_eq!(s.get_fmu_state(&mut st), fmi2OK);
+                states.push((i, st));
+            }
+            reference.extend(continue_run_one(&mut s, i));
+        }
+        // Restore in a random order, continue to the end, compare.
+        let mut order: Vec<usize> = (0..states.len()).collect();
+        for i in (1..order.len()).rev() {
+            order.swap(i, rng.below(i + 1));
+        }
+        for &j in &order {
+            let (i, st) = states[j];
+            assert_eq!(s.set_fmu_state(st), fmi2OK, "{:?}", s.log());
+            let again = continue_run(&mut s, i);
+            compare(
+                &again,
+                &reference[i..],
+                &format!("{}: restored at step {i}", info.model_identifier),
+            );
+            restored += 1;
+        }
+        // Serialized, restored in a fresh instance without resources.
+        let (i, st) = states[states.len() / 2];
+        let bytes = s.serialize_fmu_state(st).unwrap();
+        let mut other = Slave::instantiate(
+            info,
+            Options {
+                resource_location: None,
+                ..Options::named("other")
+            },
+        )
+        .unwrap();
+        let mut copy = other.deserialize_fmu_state(&bytes).unwrap();
+        assert_eq!(other.set_fmu_state(copy), fmi2OK, "{:?}", other.log());
+        compare(
+            &continue_run(&mut other, i),
+            &reference[i..],
+            &format!(
+                "{}: deserialized in another instance",
+                info.model_identifier
+            ),
+        );
+        restored += 1;
+        assert_eq!(other.free_fmu_state(&mut copy), fmi2OK);
+        for (_, mut st) in states {
+            assert_eq!(s.free_fmu_state(&mut st), fmi2OK);
+        }
+        println!(
+            "{}: {} states taken at random steps (of {n}) restored and continued bit-identically; one in another instance",
+            info.model_identifier,
+            at.len()
+        );
+    }
+    println!("{restored} restorations compared");
+}
+
+fn continue_run_one(s: &mut Slave, i: usize) -> Vec<Snapshot> {
+    let t = i as f64 * STEP;
+    assert_eq!(s.do_step(t, STEP), fmi2OK, "step at {t}: {:?}", s.log());
+    vec![s.snapshot()]
+}
+
+#[test]
+fn a_serialized_state_continues_bit_identically_in_another_process() {
+    for info in aerostat_fmu::models::all() {
+        let dir = scratch_dir(info.model_identifier);
+        let mut s = slave(info, "parent");
+        setup(&mut s);
+        let from = 37;
+        for i in 0..from {
+            continue_run_one(&mut s, i);
+        }
+        let mut st: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(s.get_fmu_state(&mut st), fmi2OK);
+        let bytes = s.serialize_fmu_state(st).unwrap();
+        assert_eq!(s.free_fmu_state(&mut st), fmi2OK);
+        std::fs::write(dir.join("state.bin"), &bytes).unwrap();
+        std::fs::write(dir.join("model"), info.model_identifier).unwrap();
+        std::fs::write(dir.join("from"), from.to_string()).unwrap();
+        let parent = run_text(&continue_run(&mut s, from));
+
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "child_process_continuation", "--nocapture"])
+            .env("ROLLBACK_CHILD", &dir)
+            .output()
+            .expect("spawn the child process");
+        assert!(
+            out.status.success(),
+            "child failed: {}\n{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let child = std::fs::read_to_string(dir.join("outputs.txt")).expect("child outputs");
+        assert!(
+            String::from_utf8_lossy(&out.stdout).contains("child pid"),
+            "the child mode did not run"
+        );
+        let n_lines = parent.lines().count();
+        assert_eq!(
+            child, parent,
+            "{}: the other process's continuation differs",
+            info.model_identifier
+        );
+        println!(
+            "{}: a state at step {from} continued in another process, {n_lines} lines of bits equal",
+            info.model_identifier
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
+
+/// Child mode of the test above: does nothing unless ROLLBACK_CHILD names a directory.
+#[test]
+fn child_process_continuation() {
+    let Some(dir) = std::env::var_os("ROLLBACK_CHILD") else {
+        return;
+    };
+    let dir = Path::new(&dir);
+    let id = std::fs::read_to_string(dir.join("model")).unwrap();
+    let from: usize = std::fs::read_to_string(dir.join("from"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    let bytes = std::fs::read(dir.join("state.bin")).unwrap();
+    let info = aerostat_fmu::models::find_by_identifier(&id).unwrap();
+    // No resources: the state carries what the model needs.
+    let mut s = Slave::instantiate(
+        info,
+        Options {
+            resource_location: None,
+            ..Options::named("child")
+        },
+    )
+    .unwrap();
+    let mut st = s.deserialize_fmu_state(&bytes).expect("deserialize");
+    assert_eq!(s.set_fmu_state(st), fmi2OK, "{:?}", s.log());
+    assert_eq!(s.free_fmu_state(&mut st), fmi2OK);
+    let text = run_text(&continue_run(&mut s, from));
+    std::fs::write(dir.join("outputs.txt"), text).unwrap();
+    println!(
+        "child pid {} continued {id} from step {from}",
+        std::process::id()
+    );
+}
+
+#[test]
+fn a_state_of_another_model_is_refused() {
+    let models = aerostat_fmu::models::all();
+    for a in models {
+        for b in models {
+            if a.model_identifier == b.model_identifier {
+                continue;
+            }
+            let mut sa = slave(a, "a");
+            setup(&mut sa);
+            let mut st: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(sa.get_fmu_state(&mut st), fmi2OK);
+            let bytes = sa.serialize_fmu_state(st).unwrap();
+
+            let mut sb = slave(b, "b");
+            setup(&mut sb);
+            let before = sb.snapshot();
+            // Deserialized bytes of the other model: refused.
+            sb.clear_log();
+            assert_eq!(sb.deserialize_fmu_state(&bytes).err(), Some(fmi2Error));
+            sb.assert_error_logged(&["fmi2DeSerializeFMUstate", "GUID", &guid(a)]);
+            // A state object made by the other model's instance: refused by SetFMUstate.
+            assert_eq!(sb.set_fmu_state(st), fmi2Error);
+            sb.assert_error_logged(&["fmi2SetFMUstate", "GUID", &guid(a)]);
+            assert_bit_identical(&sb.snapshot(), &before, "after the refusals");
+            assert_eq!(sb.do_step(0.0, STEP), fmi2OK);
+            assert_eq!(sa.free_fmu_state(&mut st), fmi2OK);
+            println!(
+                "a {} state is refused by a {} instance",
+                a.model_identifier, b.model_identifier
+            );
+        }
+    }
+}
