@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Memory check: N instantiate-setup-init-step-getFMUstate-setFMUstate-serialize-deserialize-free
+# cycles of every model (examples/lifecycle.rs, through the FMI exports) under valgrind;
+# fails on any memory error or definitely lost block.
+#   tools/valgrind.sh [N]      N defaults to 1000 (CI runs N=20)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+N="${1:-1000}"
+if ! command -v valgrind >/dev/null; then
+    apt-get install -y valgrind || { apt-get update && apt-get install -y valgrind; }
+fi
+cargo build --release --example lifecycle
+valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+    target/release/examples/lifecycle "$N"
