@@ -220,8 +220,20 @@ impl Instance {
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> FmiResult {
         self.before_get("fmi2GetReal")?;
         for (r, o) in vr.iter().zip(out.iter_mut()) {
-            self.var("fmi2GetReal", *r, Kind::Real)?;
-            *o = self.values.reals[*r as usize];
+            let v = self.var("fmi2GetReal", *r, Kind::Real)?;
+            let x = self.values.reals[*r as usize];
+            if !x.is_finite() {
+                // Only after a model failure (state error): never hand out NaN with fmi2OK.
+                return self.fail(
+                    fmi2Error,
+                    format!(
+                        "fmi2GetReal: {} is {x} after a model failure in state {}",
+                        v.name,
+                        self.state.name()
+                    ),
+                );
+            }
+            *o = x;
         }
         Ok(())
     }
@@ -362,7 +374,13 @@ impl Instance {
             return self.fail(fmi2Error, format!("{fname}: {}", e.message));
         }
         self.model.write_outputs(&mut self.values);
-        self.check_outputs_finite(fname)
+        if let Err(st) = self.check_outputs_finite(fname) {
+            // Refused: back to the old inputs, in the values and in the model.
+            self.values = old;
+            let _ = self.model.set_inputs(&self.values);
+            return Err(st);
+        }
+        Ok(())
     }
 
     fn check_outputs_finite(&self, fname: &str) -> FmiResult {
