@@ -251,3 +251,98 @@ fn a_panic_in_do_step_is_fmi2fatal_with_a_message_and_the_instance_is_dead() {
     fresh.initialize(0.0, None);
     assert_eq!(fresh.real("y"), 1.0);
 }
+
+// ---- a model whose outputs turn non-finite -----------------------------------------------
+
+/// Steps fine, but its output is NaN after the first step (or when the input is set > 1).
+struct GoesNan {
+    stepped: bool,
+    u: f64,
+}
+
+static NAN_VARIABLES: &[Var] = &[
+    Var::time(),
+    Var::real_input("u", 0.0, "1", -10.0, 10.0, "An input"),
+    Var::real_output("y", "1", "An output"),
+];
+
+impl Model for GoesNan {
+    fn initialize(&mut self, _: &Context, _: &Values, _: f64) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _: &Context,
+        _: &Values,
+        _: f64,
+        _: f64,
+    ) -> Result<StepResult, ModelError> {
+        self.stepped = true;
+        Ok(StepResult::Completed)
+    }
+    fn set_inputs(&mut self, v: &Values) -> Result<(), ModelError> {
+        self.u = v.reals[1];
+        Ok(())
+    }
+    fn write_outputs(&self, v: &mut Values) {
+        v.reals[2] = if self.stepped || self.u > 1.0 {
+            f64::NAN
+        } else {
+            1.0
+        };
+    }
+    fn save(&self, _: &mut Writer) {}
+    fn load(&mut self, _: &mut Reader, _: &Values) -> Result<(), CodecError> {
+        Ok(())
+    }
+}
+
+static GOES_NAN: ModelInfo = ModelInfo {
+    model_identifier: "GoesNanTestModel",
+    model_name: "GoesNanTestModel",
+    description: "test only: its output becomes NaN",
+    variables: NAN_VARIABLES,
+    create: || {
+        Box::new(GoesNan {
+            stepped: false,
+            u: 0.0,
+        })
+    },
+    ..PANICKING
+};
+
+fn instantiate_goes_nan(name: &str) -> Slave {
+    Slave::instantiate_via(&GOES_NAN, Options::named(name), |n, g, r, f, l| {
+        // SAFETY: valid C strings and callbacks for the duration of the call.
+        unsafe { fmi::instantiate_model(&GOES_NAN, n, g, r, f, l) }
+    })
+    .unwrap_or_else(|e| panic!("instantiate_model failed: {:?}", e.log))
+}
+
+#[test]
+fn a_non_finite_output_is_never_read_with_fmi2ok() {
+    // After a step: the step fails (error state), and GetReal does not answer NaN with OK.
+    let mut s = instantiate_goes_nan("nan-step");
+    s.initialize(0.0, None);
+    assert_eq!(s.real("y"), 1.0);
+    assert_eq!(s.do_step(0.0, 1.0), fmi2Error);
+    s.assert_error_logged(&["fmi2DoStep", "y", "NaN"]);
+    let (st, y) = s.try_real("y");
+    assert!(
+        st != fmi2OK || y.is_finite(),
+        "fmi2GetReal answered fmi2OK with y = {y} in state error"
+    );
+    // After an input set between steps: refused, and the output is not NaN with OK.
+    let mut s = instantiate_goes_nan("nan-input");
+    s.initialize(0.0, None);
+    assert_eq!(s.set_real("u", 2.0), fmi2Error);
+    s.assert_error_logged(&["fmi2SetReal", "y", "NaN"]);
+    let (st, y) = s.try_real("y");
+    assert!(
+        st != fmi2OK || y.is_finite(),
+        "fmi2GetReal answered fmi2OK with y = {y} after the refused input"
+    );
+    // The refused input was not stored, and the instance steps on.
+    assert_eq!(s.real("u"), 0.0);
+    assert_eq!(s.real("y"), 1.0);
+}
