@@ -270,9 +270,13 @@ impl Slave {
     ) -> Result<Slave, InstantiateFailed> {
         let fmu_type = opts.fmu_type;
         // SAFETY: the arguments `instantiate_via` passes are valid for the call.
-        Slave::instantiate_via(info, opts, |name, guid, res, functions, logging_on| unsafe {
-            fmi::fmi2Instantiate(name, fmu_type, guid, res, functions, FMI2_FALSE, logging_on)
-        })
+        Slave::instantiate_via(
+            info,
+            opts,
+            |name, guid, res, functions, logging_on| unsafe {
+                fmi::fmi2Instantiate(name, fmu_type, guid, res, functions, FMI2_FALSE, logging_on)
+            },
+        )
     }
 
     /// `instantiate` through another instantiation function than `fmi2Instantiate` (e.g.
