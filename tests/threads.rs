@@ -28,7 +28,23 @@ fn params(info: &ModelInfo, k: usize) -> Vec<(&'static str, Param)> {
     if has("detection_delay") {
         p.push(("detection_delay", Param::Real(5.0 + k as f64)));
     }
+    if has("upper_altitude") {
+        p.push(("upper_altitude", Param::Real(4200.0 + 100.0 * k as f64)));
+    }
     p
+}
+
+/// An output that the parameters above change, for each model.
+fn probe(info: &'static ModelInfo) -> &'static str {
+    if info
+        .variables
+        .iter()
+        .any(|v| v.name == "inflation_helium_mass")
+    {
+        "inflation_helium_mass"
+    } else {
+        "altitude"
+    }
 }
 
 /// A run: snapshots after every step.
@@ -79,7 +95,7 @@ fn eight_threads_give_bit_identical_results_to_sequential_runs() {
         // The parameters made the runs differ from each other.
         let finals: Vec<u64> = sequential
             .iter()
-            .map(|r| r.last().unwrap().real("altitude").to_bits())
+            .map(|r| r.last().unwrap().real(probe(info)).to_bits())
             .collect();
         let mut distinct = finals.clone();
         distinct.sort_unstable();
