@@ -59,6 +59,7 @@ fn static_equilibrium_for_2537_g_matches_the_paper() {
     // 23.9–24.1 m³).
     let p = Params::from_values(&defaults()).unwrap();
     let (h, v) = equilibrium(&p, 2.537, 0.0, 0.0, 0.0, 20_000.0).unwrap();
+    println!("static equilibrium with 2.537 kg: h = {h:.2} m, V = {v:.4} m3");
     assert!((4985.0..=5010.0).contains(&h), "h_eq = {h}");
     assert!((23.9..=24.1).contains(&v), "V_eq = {v}");
 }
