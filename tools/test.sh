@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 source tools/venv.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
-cargo test --workspace --release
+# The FMUs first: tests/mission_fmi_crate.rs loads the packaged ones with the `fmi` crate.
 cargo run --release -p fmu-build
+cargo test --workspace --release
 python -m pytest -q tests/python
