@@ -12,6 +12,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 import breakaway_table3  # noqa: E402
 import tensegrity_ascent  # noqa: E402
+import tensegrity_mission  # noqa: E402
 from aerostat_report import write_html  # noqa: E402
 
 
@@ -20,7 +21,7 @@ def main() -> None:
     ap.add_argument("--out", type=pathlib.Path, default=pathlib.Path("out"))
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
-    sections = [breakaway_table3.run(args.out), tensegrity_ascent.run(args.out)]
+    sections = [breakaway_table3.run(args.out), tensegrity_ascent.run(args.out), tensegrity_mission.run(args.out)]
     report = args.out / "report.html"
     write_html(report, "aerostat-fmu: the papers' scenarios through fmpy", sections)
     print(f"wrote {report}")
