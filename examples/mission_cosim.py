@@ -233,7 +233,7 @@ def system_structure(variant: int, inflation_mass: float) -> str:
         elif isinstance(value, int):
             ET.SubElement(p, _q("ssv", "Integer"), {"value": str(value)})
         else:
-            ET.SubElement(p, _q("ssv", "Real"), {"value": repr(value), "unit": "kg"})
+            ET.SubElement(p, _q("ssv", "Real"), {"value": repr(value)})  # kg; SSP units need a Units entry
     elements = ET.SubElement(system, _q("ssd", "Elements"))
     for comp, ident in [(PLANT, PLANT_FMU), (CONTROLLER, CONTROLLER_FMU)]:
         c = ET.SubElement(elements, _q("ssd", "Component"), {
