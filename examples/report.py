@@ -17,6 +17,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import breakaway_monte_carlo  # noqa: E402
 import breakaway_table3  # noqa: E402
 import tensegrity_ascent  # noqa: E402
+import tensegrity_mission  # noqa: E402
 import valve_design_sweep  # noqa: E402
 from aerostat_report import write_html  # noqa: E402
 
@@ -39,6 +40,7 @@ def main() -> None:
         sections.append(valve_design_sweep.run(args.out, args.scheduler, args.workers))
     sections.append(breakaway_monte_carlo.run(args.out, n=n_mc, scheduler=args.scheduler, workers=args.workers))
     sections.append(tensegrity_ascent.run(args.out, hours=3.0 if args.quick else 6.0))
+    sections.append(tensegrity_mission.run(args.out))
     report = args.out / "report.html"
     write_html(report, "aerostat-fmu: the papers' scenarios through fmpy", sections)
     print(f"wrote {report} in {time.perf_counter() - t0:.0f} s")

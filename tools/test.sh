@@ -4,10 +4,12 @@
 # checked by fmpy, and the Python tests through fmpy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source tools/system-deps.sh
 source tools/venv.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
+# The FMUs first: tests/mission_fmi_crate.rs loads the packaged ones with the `fmi` crate.
+cargo run --release -p fmu-build
 cargo test --workspace --release
 ./tools/valgrind.sh 20
-cargo run --release -p fmu-build
 python -m pytest -q tests/python
