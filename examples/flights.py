@@ -49,20 +49,20 @@ def _unpacked(blob: FmuBlob) -> str:
     return str(target)
 
 
-def _log_problems(component_environment, instance_name, status, category, message):
-    """fmpy logger that prints warnings and errors only (the landing's fmi2Discard is expected)."""
-    if status in (1, 3, 4):
-        print(f"[{instance_name.decode()}] {message.decode()}")
+#: Long enough for every flight to land (the longest, with few holes, take under 2000 s);
+#: after touchdown the state is frozen and steps cost nothing.
+STOP_TIME = 8000.0
 
 
 def flight(blob: FmuBlob, start_values: dict) -> dict:
-    """One flight from breakage to touchdown; returns the inputs and the Table 3 metrics."""
+    """One flight from breakage to touchdown; returns the inputs and the Table 3 metrics.
+
+    No Python logger is passed to fmpy: fmpy 0.3.32 keeps a pointer to it in a global of its
+    logging library after the run, and a later FMU that logs would call freed memory."""
     from fmpy import simulate_fmu
 
-    values = dict(start_values)
-    values["terminate_on_landing"] = True
-    r = simulate_fmu(_unpacked(blob), stop_time=20_000.0, output_interval=10.0,
-                     start_values=values, output=METRICS, logger=_log_problems)
+    r = simulate_fmu(_unpacked(blob), stop_time=STOP_TIME, output_interval=10.0,
+                     start_values=dict(start_values), output=METRICS)
     out = dict(start_values)
     for name in METRICS:
         out[name] = r[name][-1].item()
