@@ -135,17 +135,132 @@ fn tensegrity_ascent(fmu: &Fmu, h: f64) -> Result<(f64, f64, i32), String> {
     Ok((wall, alt, steps))
 }
 
+/// Result of one tensegrity mission.
+struct MissionRun {
+    wall: f64,
+    /// Simulated time at the end of the mission (s).
+    t_end: f64,
+    /// Controller stage at the end (9 = landed).
+    stage: i32,
+    inflation_mass: f64,
+    comm_steps: u32,
+    plant_steps: i32,
+    plant_rhs: i32,
+}
+
+/// The tensegrity mission through the C ABI, as tests/mission.rs couples it: the
+/// TensegrityMission controller initialised first, its `inflation_helium_mass` output
+/// sets the plant's `initial_helium_mass` (`inflate_from_ground_tank` = true); then a
+/// Gauss-Seidel loop at a 10 s communication step: the plant steps with the controller's
+/// last commands (`helium_transfer_rate`, `tendon_shortening`), the controller reads the
+/// plant's new `released`, `altitude`, `vertical_velocity`, `helium_mass`,
+/// `onboard_tank_helium_mass` and `volume`, and steps. Stops when the controller reports
+/// the stage "landed" (or after 12 h). The wall time covers instantiation, initialisation
+/// and the whole loop.
+fn tensegrity_mission(plant_fmu: &Fmu, ctrl_fmu: &Fmu, variant: i32) -> Result<MissionRun, String> {
+    const DT: f64 = 10.0;
+    const LANDED: i32 = 9;
+    let (p, c) = (plant_fmu, ctrl_fmu);
+    let p_in = [p.vr("helium_transfer_rate"), p.vr("tendon_shortening")];
+    let c_cmd = [c.vr("helium_transfer_rate"), c.vr("tendon_shortening")];
+    let p_meas = [
+        p.vr("altitude"),
+        p.vr("vertical_velocity"),
+        p.vr("helium_mass"),
+        p.vr("onboard_tank_helium_mass"),
+        p.vr("volume"),
+    ];
+    let c_meas = [
+        c.vr("altitude"),
+        c.vr("vertical_velocity"),
+        c.vr("helium_mass"),
+        c.vr("onboard_tank_helium_mass"),
+        c.vr("volume"),
+    ];
+    let (p_released, c_released) = (p.vr("released"), c.vr("released"));
+    let c_stage = c.vr("stage");
+    let t0 = Instant::now();
+    let ctrl = c.instantiate("controller")?;
+    ctrl.set_integer(c.vr("variant"), variant)?;
+    ctrl.setup(0.0, None)?;
+    ctrl.enter_init()?;
+    ctrl.exit_init()?;
+    let inflation_mass = ctrl.get_real(c.vr("inflation_helium_mass"))?;
+    let plant = p.instantiate("plant")?;
+    plant.set_boolean(p.vr("inflate_from_ground_tank"), true)?;
+    plant.set_reals(&[p.vr("initial_helium_mass")], &[inflation_mass])?;
+    plant.setup(0.0, None)?;
+    plant.enter_init()?;
+    plant.exit_init()?;
+    let mut cmd = [0.0; 2];
+    let mut meas = [0.0; 5];
+    ctrl.get_reals(&c_cmd, &mut cmd)?;
+    let mut t = 0.0;
+    let mut stage = ctrl.get_integer(c_stage)?;
+    let mut comm_steps = 0;
+    while t < 12.0 * 3600.0 && stage != LANDED {
+        plant.set_reals(&p_in, &cmd)?;
+        ok(plant.do_step(t, DT), "plant doStep")?;
+        plant.get_reals(&p_meas, &mut meas)?;
+        ctrl.set_boolean(c_released, plant.get_boolean(p_released)?)?;
+        ctrl.set_reals(&c_meas, &meas)?;
+        ok(ctrl.do_step(t, DT), "controller doStep")?;
+        ctrl.get_reals(&c_cmd, &mut cmd)?;
+        stage = ctrl.get_integer(c_stage)?;
+        t += DT;
+        comm_steps += 1;
+    }
+    let plant_steps = plant.get_integer(p.vr("solver_steps"))?;
+    let plant_rhs = plant.get_integer(p.vr("solver_rhs_evaluations"))?;
+    drop(plant);
+    drop(ctrl);
+    Ok(MissionRun {
+        wall: t0.elapsed().as_secs_f64(),
+        t_end: t,
+        stage,
+        inflation_mass,
+        comm_steps,
+        plant_steps,
+        plant_rhs,
+    })
+}
+
+fn ok(s: aerostat_fmu::fmi2::types::fmi2Status, what: &str) -> Result<(), String> {
+    if s == aerostat_fmu::fmi2::types::fmi2Status::fmi2OK {
+        Ok(())
+    } else {
+        Err(format!("{what}: {s:?}"))
+    }
+}
+
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(1e-300)
 }
 
 fn main() -> Result<(), String> {
-    let quick = std::env::args().any(|a| a == "--quick");
+    let args: Vec<String> = std::env::args().collect();
+    let quick = args.iter().any(|a| a == "--quick");
     let reps = if quick { 1 } else { 15 };
     let work = std::env::temp_dir().join(format!("fmu-bench-{}", std::process::id()));
     let fmu_dir = repo().join("target/fmu");
     let brk = Fmu::load(&fmu_dir.join("BreakawayAerostat.fmu"), &work)?;
+    // `--profile-breakaway N`: only N breakaway flights at a 1 s step (for callgrind/perf).
+    if let Some(i) = args.iter().position(|a| a == "--profile-breakaway") {
+        let n: usize = args.get(i + 1).and_then(|s| s.parse().ok()).unwrap_or(1);
+        for _ in 0..n {
+            let f = breakaway_abi(&brk, 1.0)?;
+            println!(
+                "1 s step: {:.3} ms, {} steps, {} rhs",
+                f.wall * 1e3,
+                f.steps,
+                f.rhs
+            );
+        }
+        let _ = std::fs::remove_dir_all(&work);
+        return Ok(());
+    }
     let teg = Fmu::load(&fmu_dir.join("TensegrityAerostat.fmu"), &work)?;
+    let mis = Fmu::load(&fmu_dir.join("TensegrityMission.fmu"), &work)?;
     println!(
         "fmu-bench ({reps} runs each, medians{})",
         if quick { ", --quick: smoke only" } else { "" }
@@ -217,6 +332,33 @@ fn main() -> Result<(), String> {
             3.0 * 3600.0 / w,
             last.0,
             last.1
+        );
+    }
+
+    println!("\nTensegrity mission: TensegrityMission controller + TensegrityAerostat plant, 10 s step, C ABI:");
+    for variant in [1, 2] {
+        let mut walls = Vec::new();
+        let mut last = None;
+        for _ in 0..reps {
+            let r = tensegrity_mission(&teg, &mis, variant)?;
+            walls.push(r.wall);
+            last = Some(r);
+        }
+        let r = last.expect("one run");
+        let w = median(walls);
+        println!(
+            "  variant {variant}: wall {:.3} ms (target < 5 ms), {:.0} s simulated ({:.2} h, stage {} {}), \
+             {} communication steps, plant {} internal steps / {} rhs evals, inflation {:.4} kg, RTF {:.0}",
+            w * 1e3,
+            r.t_end,
+            r.t_end / 3600.0,
+            r.stage,
+            if r.stage == 9 { "landed" } else { "NOT landed" },
+            r.comm_steps,
+            r.plant_steps,
+            r.plant_rhs,
+            r.inflation_mass,
+            r.t_end / w
         );
     }
     let _ = std::fs::remove_dir_all(&work);

@@ -43,6 +43,7 @@ pub struct Fmu {
     set_real: SetReal,
     get_integer: GetInt,
     set_integer: SetInt,
+    get_boolean: GetInt,
     set_boolean: SetInt,
     set_string: SetString,
     do_step: DoStep,
@@ -124,6 +125,7 @@ impl Fmu {
             set_real: sym!(b"fmi2SetReal"),
             get_integer: sym!(b"fmi2GetInteger"),
             set_integer: sym!(b"fmi2SetInteger"),
+            get_boolean: sym!(b"fmi2GetBoolean"),
             set_boolean: sym!(b"fmi2SetBoolean"),
             set_string: sym!(b"fmi2SetString"),
             do_step: sym!(b"fmi2DoStep"),
@@ -282,6 +284,14 @@ impl Slave<'_> {
             unsafe { (self.fmu.set_integer)(self.c, &vr, 1, &v) },
             "setInteger",
         )
+    }
+    pub fn get_boolean(&self, vr: u32) -> Result<bool, String> {
+        let mut x = [0];
+        ok(
+            unsafe { (self.fmu.get_boolean)(self.c, &vr, 1, x.as_mut_ptr()) },
+            "getBoolean",
+        )?;
+        Ok(x[0] != 0)
     }
     pub fn set_boolean(&self, vr: u32, v: bool) -> Result<(), String> {
         let b = v as i32;
