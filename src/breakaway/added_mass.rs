@@ -98,6 +98,19 @@ pub fn added_mass_coriolis(m_a: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64
     c
 }
 
+/// C_A(ν) ν without forming the matrix: with (p1, p2) = M_A ν,
+/// (ω × p1, v × p1 + ω × p2), the same product as `added_mass_coriolis(m_a, nu) * nu`.
+pub fn added_mass_coriolis_times(m_a: &Matrix6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
+    let p = m_a * nu;
+    let p1 = Vector3::new(p[0], p[1], p[2]);
+    let p2 = Vector3::new(p[3], p[4], p[5]);
+    let v = Vector3::new(nu[0], nu[1], nu[2]);
+    let w = Vector3::new(nu[3], nu[4], nu[5]);
+    let f = w.cross(&p1);
+    let m = v.cross(&p1) + w.cross(&p2);
+    Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -166,6 +179,8 @@ mod tests {
         let nu = Vector6::new(3.0, -1.0, 2.0, 0.3, -0.2, 0.1);
         let c = added_mass_coriolis(&m, &nu);
         assert!((c + c.transpose()).abs().max() < 1e-9);
+        let cn = c * nu;
+        assert!((added_mass_coriolis_times(&m, &nu) - cn).norm() < 1e-12 * cn.norm());
         let work = nu.dot(&(c * nu));
         assert!(work.abs() < 1e-6 * (m[(1, 1)] * 9.0), "{work}");
         // Munk moment by hand: pure u and w (ω = 0), the moment rows of C_A ν are

@@ -217,6 +217,19 @@ impl AeroModel {
     /// `v_rel` (body axes, m/s) and body rates `omega` (rad/s). Non-finite inputs give a
     /// zero wrench.
     pub fn wrench(&self, rho: f64, v_rel: &Vector3<f64>, omega: &Vector3<f64>) -> AeroWrench {
+        self.wrench_with(rho, v_rel, omega, true)
+    }
+
+    /// [`AeroModel::wrench`]; with `angles` false the reported `alpha`, `beta` and
+    /// `alpha_total` (which the force and moment do not need) are left at 0, saving two
+    /// atan2 and an asin.
+    pub fn wrench_with(
+        &self,
+        rho: f64,
+        v_rel: &Vector3<f64>,
+        omega: &Vector3<f64>,
+        angles: bool,
+    ) -> AeroWrench {
         let zero = AeroWrench {
             force: Vector3::zeros(),
             moment: Vector3::zeros(),
@@ -236,13 +249,22 @@ impl AeroModel {
         let vc = (v * v + w * w).sqrt();
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros();
-        let alpha_total = vc.atan2(u);
         if vv > 0.0 {
             let q = 0.5 * rho * vv * vv;
-            let s2 = (2.0 * alpha_total).sin();
-            let sa = alpha_total.sin();
-            let ch = (0.5 * alpha_total).cos();
-            let sh = (0.5 * alpha_total).sin();
+            // Trigonometry of α_t = atan2(v_c, u) ∈ [0, π] from the velocity components:
+            // cos α_t = u/V, sin α_t = v_c/V ≥ 0, sin 2α_t = 2 sin α_t cos α_t, and the
+            // half angles from cos α_t = 2cos²(α_t/2) − 1 = 1 − 2sin²(α_t/2), each taken
+            // where it has no cancellation (the other from sin α_t = 2 sin(α_t/2) cos(α_t/2)).
+            let ca = u / vv;
+            let sa = vc / vv;
+            let s2 = 2.0 * sa * ca;
+            let (ch, sh) = if ca >= 0.0 {
+                let ch = (0.5 * (1.0 + ca)).sqrt();
+                (ch, sa / (2.0 * ch))
+            } else {
+                let sh = (0.5 * (1.0 - ca)).sqrt();
+                (sa / (2.0 * sh), sh)
+            };
             force.x = q * (self.c_x1h * u * u.abs() / (vv * vv) + self.c_x2 * s2 * sh);
             if vc > 0.0 {
                 let e_c = Vector3::new(0.0, v / vc, w / vc);
@@ -268,13 +290,13 @@ impl AeroModel {
             force,
             moment,
             airspeed: vv,
-            alpha: w.atan2(u),
-            beta: if vv > 0.0 {
+            alpha: if angles { w.atan2(u) } else { 0.0 },
+            beta: if angles && vv > 0.0 {
                 (v / vv).clamp(-1.0, 1.0).asin()
             } else {
                 0.0
             },
-            alpha_total,
+            alpha_total: if angles { vc.atan2(u) } else { 0.0 },
         }
     }
 }

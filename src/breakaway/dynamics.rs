@@ -44,7 +44,7 @@
 //! * Point-mass descent: (m + m_a) v̇ = (m g − B) e_down − ½ ρ C_D S |v_r| v_r,
 //!   m_a = descent_added_mass_factor · ρ_a V_He.
 
-use super::added_mass::{added_mass_coriolis, added_mass_matrix, lamb_k_factors, KFactors};
+use super::added_mass::{added_mass_coriolis_times, added_mass_matrix, lamb_k_factors, KFactors};
 use super::aero::{cross_fins, AeroModel};
 use super::gas::{
     flaccid_column_height, flaccid_volume, jet_thrust, orifice_mass_flow, pressure_difference,
@@ -145,6 +145,8 @@ pub struct BreakawayOde {
     aero: AeroModel,
     hull: EllipsoidHull,
     hole_radius: f64,
+    /// envelope_volume^(2/3) (m²).
+    hull_volume_2_3: f64,
 }
 
 /// Everything one evaluation computes.
@@ -178,6 +180,7 @@ impl BreakawayOde {
         );
         let aero = AeroModel::new(params.aero, &h, &k, fins.to_vec());
         let hole_radius = hull.radius(params.hole_x_from_nose);
+        let hull_volume_2_3 = params.envelope_volume.powf(2.0 / 3.0);
         Ok(Self {
             params,
             atmosphere,
@@ -189,6 +192,7 @@ impl BreakawayOde {
             aero,
             hull,
             hole_radius,
+            hull_volume_2_3,
         })
     }
 
@@ -237,7 +241,7 @@ impl BreakawayOde {
     /// Model outputs at (t, y).
     pub fn outputs(&self, t: f64, y: &[f64]) -> BreakawayOutputs {
         let mut d = [0.0; STATE_DIM];
-        self.evaluate(t, y, &mut d).out
+        self.evaluate(t, y, &mut d, true).out
     }
 
     /// Height of a body point above the hull's lowest point (m), hull ≈ the L × D
@@ -252,7 +256,10 @@ impl BreakawayOde {
         lowest - d.dot(r)
     }
 
-    fn evaluate(&self, t: f64, y: &[f64], dydt: &mut [f64]) -> Eval {
+    /// The derivatives into `dydt` and the outputs. With `full` false (the integrator's
+    /// right-hand side), the outputs that no derivative needs (Euler angles, angle of
+    /// attack) are left at 0, which saves two atan2, one asin and more per evaluation.
+    fn evaluate(&self, t: f64, y: &[f64], dydt: &mut [f64], full: bool) -> Eval {
         dydt.iter_mut().for_each(|x| *x = 0.0);
         let p = &self.params;
         let h = self.altitude(y);
@@ -263,7 +270,11 @@ impl BreakawayOde {
         let (wn, we) = self.wind_at(h);
         let w_ned = Vector3::new(wn, we, 0.0);
         let att = attitude(&y[3..7]);
-        let (roll, pitch, yaw) = att.euler_angles();
+        let (roll, pitch, yaw) = if full {
+            att.euler_angles()
+        } else {
+            (0.0, 0.0, 0.0)
+        };
         let open = valve_open_fraction(t, p.detection_delay, p.valve_opening_time);
         let area = p.hole_area() * open;
         let cd = p.hole_discharge_coefficient;
@@ -413,7 +424,12 @@ impl BreakawayOde {
                     let c = p.cg_body();
                     Vector3::new(c[0], c[1], c[2])
                 };
-                let s = vol_eff.powf(2.0 / 3.0) * mass;
+                // V^(2/3): the hull's is computed once (the taut hull's volume is fixed).
+                let s = if vol_eff == p.envelope_volume {
+                    self.hull_volume_2_3
+                } else {
+                    vol_eff.powf(2.0 / 3.0)
+                } * mass;
                 let c = p.inertia_coefficients;
                 let rb = RigidBody {
                     mass,
@@ -428,7 +444,7 @@ impl BreakawayOde {
                 let wind_b = att.inverse_transform_vector(&w_ned);
                 let vr = v_body - wind_b;
                 let nu_r = Vector6::new(vr.x, vr.y, vr.z, omega.x, omega.y, omega.z);
-                let aw = self.aero.wrench(rho, &vr, &omega);
+                let aw = self.aero.wrench_with(rho, &vr, &omega, full);
                 let mut tau = gravity_buoyancy_wrench(&att, mass * g, buoy, &rg)
                     + Vector6::new(
                         aw.force.x,
@@ -441,7 +457,7 @@ impl BreakawayOde {
                 if p.include_jet_thrust {
                     tau += tau_jet;
                 }
-                let rhs = tau - rb.coriolis(&nu) * nu - added_mass_coriolis(&ma, &nu_r) * nu_r;
+                let rhs = tau - rb.coriolis_times(&nu) - added_mass_coriolis_times(&ma, &nu_r);
                 let acc = solve_acceleration(&(rb.mass_matrix() + ma), &rhs)
                     .unwrap_or_else(Vector6::zeros);
                 let v_ned = att.transform_vector(&v_body);
@@ -526,7 +542,7 @@ impl BreakawayOde {
 
 impl OdeSystem for BreakawayOde {
     fn rhs(&mut self, t: f64, y: &[f64], dydt: &mut [f64]) {
-        self.evaluate(t, y, dydt);
+        self.evaluate(t, y, dydt, false);
     }
 
     fn num_events(&self) -> usize {

@@ -61,6 +61,18 @@ impl RigidBody {
             .copy_from(&(-skew(&(self.inertia_origin() * w))));
         c
     }
+
+    /// C_RB(ν) ν without forming the matrix: (m(ω × v + ω × (ω × r_g)),
+    /// m r_g × (ω × v) + ω × (I_o ω)), the same product as `self.coriolis(nu) * nu`.
+    pub fn coriolis_times(&self, nu: &Vector6<f64>) -> Vector6<f64> {
+        let v = Vector3::new(nu[0], nu[1], nu[2]);
+        let w = Vector3::new(nu[3], nu[4], nu[5]);
+        let m = self.mass;
+        let wv = w.cross(&v);
+        let f = (wv + w.cross(&w.cross(&self.r_g))) * m;
+        let mo = self.r_g.cross(&wv) * m + w.cross(&(self.inertia_origin() * w));
+        Vector6::new(f.x, f.y, f.z, mo.x, mo.y, mo.z)
+    }
 }
 
 /// Unit quaternion from a state slice [q0, q1, q2, q3] (normalised; identity if the norm
@@ -162,6 +174,8 @@ mod tests {
         let f = (w.cross(&v) + w.cross(&w.cross(&b.r_g))) * b.mass;
         let cn = c * nu;
         assert!((Vector3::new(cn[0], cn[1], cn[2]) - f).norm() < 1e-9);
+        // The matrix-free product is the same vector.
+        assert!((b.coriolis_times(&nu) - cn).norm() < 1e-9 * cn.norm());
     }
 
     #[test]
