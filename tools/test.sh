@@ -12,4 +12,7 @@ cargo clippy --workspace --all-targets -- -D warnings
 cargo run --release -p fmu-build
 cargo test --workspace --release
 ./tools/valgrind.sh 20
+# Benchmarks in smoke mode: they run, nothing is asserted about timing.
+cargo run --release -p fmu-bench -- --quick
+python bench/bench_python.py --quick
 python -m pytest -q tests/python

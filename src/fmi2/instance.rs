@@ -301,15 +301,19 @@ impl Instance {
                 return self.fail(fmi2Error, format!("fmi2SetReal: {msg}"));
             }
         }
-        let old = (self.state == State::StepComplete).then(|| self.values.clone());
+        let saved: Vec<_> = vr
+            .iter()
+            .map(|&r| (r, self.values.reals[r as usize]))
+            .collect();
         for (&r, &x) in vr.iter().zip(val) {
             self.values.reals[r as usize] = x;
         }
         self.dirty = true;
-        match old {
-            Some(old) => self.inputs_changed("fmi2SetReal", old),
-            None => Ok(()),
-        }
+        self.inputs_changed("fmi2SetReal", |v| {
+            for &(r, x) in &saved {
+                v.reals[r as usize] = x;
+            }
+        })
     }
 
     pub fn set_integer(&mut self, vr: &[u32], val: &[i32]) -> FmiResult {
@@ -320,15 +324,19 @@ impl Instance {
                 return self.fail(fmi2Error, format!("fmi2SetInteger: {msg}"));
             }
         }
-        let old = (self.state == State::StepComplete).then(|| self.values.clone());
+        let saved: Vec<_> = vr
+            .iter()
+            .map(|&r| (r, self.values.integers[r as usize]))
+            .collect();
         for (&r, &x) in vr.iter().zip(val) {
             self.values.integers[r as usize] = x;
         }
         self.dirty = true;
-        match old {
-            Some(old) => self.inputs_changed("fmi2SetInteger", old),
-            None => Ok(()),
-        }
+        self.inputs_changed("fmi2SetInteger", |v| {
+            for &(r, x) in &saved {
+                v.integers[r as usize] = x;
+            }
+        })
     }
 
     pub fn set_boolean(&mut self, vr: &[u32], val: &[bool]) -> FmiResult {
@@ -336,15 +344,19 @@ impl Instance {
             let v = self.var("fmi2SetBoolean", r, Kind::Boolean)?;
             self.check_settable("fmi2SetBoolean", v, r)?;
         }
-        let old = (self.state == State::StepComplete).then(|| self.values.clone());
+        let saved: Vec<_> = vr
+            .iter()
+            .map(|&r| (r, self.values.booleans[r as usize]))
+            .collect();
         for (&r, &x) in vr.iter().zip(val) {
             self.values.booleans[r as usize] = x;
         }
         self.dirty = true;
-        match old {
-            Some(old) => self.inputs_changed("fmi2SetBoolean", old),
-            None => Ok(()),
-        }
+        self.inputs_changed("fmi2SetBoolean", |v| {
+            for &(r, x) in &saved {
+                v.booleans[r as usize] = x;
+            }
+        })
     }
 
     pub fn set_string(&mut self, vr: &[u32], val: &[String]) -> FmiResult {
@@ -352,35 +364,42 @@ impl Instance {
             let v = self.var("fmi2SetString", r, Kind::String)?;
             self.check_settable("fmi2SetString", v, r)?;
         }
-        let old = (self.state == State::StepComplete).then(|| self.values.clone());
+        let mut saved = Vec::with_capacity(vr.len());
         for (&r, x) in vr.iter().zip(val) {
-            self.values.strings[r as usize] = x.clone();
+            let previous = std::mem::replace(&mut self.values.strings[r as usize], x.clone());
+            saved.push((r, previous));
         }
         self.dirty = true;
-        match old {
-            Some(old) => self.inputs_changed("fmi2SetString", old),
-            None => Ok(()),
-        }
+        self.inputs_changed("fmi2SetString", |v| {
+            for (r, x) in saved.iter().rev() {
+                v.strings[*r as usize] = x.clone();
+            }
+        })
     }
 
-    /// After a set in stepComplete: hand the inputs to the model and refresh the outputs;
-    /// if the model refuses them, restore `old` and fail.
-    fn inputs_changed(&mut self, fname: &str, old: Values) -> FmiResult {
+    /// After a set in stepComplete: hand the inputs to the model and refresh the outputs; if
+    /// the model refuses them (or an output turns non-finite), `restore` puts the old values
+    /// back, in the values and in the model, and the call fails.
+    fn inputs_changed(&mut self, fname: &str, restore: impl Fn(&mut Values)) -> FmiResult {
         if self.state != State::StepComplete {
             return Ok(());
         }
-        if let Err(e) = self.model.set_inputs(&self.values) {
-            self.values = old;
-            return self.fail(fmi2Error, format!("{fname}: {}", e.message));
+        let refused = match self.model.set_inputs(&self.values) {
+            Err(e) => Some(self.fail(fmi2Error, format!("{fname}: {}", e.message))),
+            Ok(()) => {
+                self.model.write_outputs(&mut self.values);
+                self.check_outputs_finite(fname).err().map(Err)
+            }
+        };
+        match refused {
+            None => Ok(()),
+            Some(err) => {
+                restore(&mut self.values);
+                let _ = self.model.set_inputs(&self.values);
+                self.model.write_outputs(&mut self.values);
+                err
+            }
         }
-        self.model.write_outputs(&mut self.values);
-        if let Err(st) = self.check_outputs_finite(fname) {
-            // Refused: back to the old inputs, in the values and in the model.
-            self.values = old;
-            let _ = self.model.set_inputs(&self.values);
-            return Err(st);
-        }
-        Ok(())
     }
 
     fn check_outputs_finite(&self, fname: &str) -> FmiResult {
