@@ -429,14 +429,9 @@ impl Model for Breakaway {
         v.set_real(V::ApexTime, self.apex_time);
         v.set_real(V::LandingTime, self.landing_time);
         v.set_real(V::ImpactVelocity, self.impact_velocity);
-        v.set_integer(
-            V::SolverSteps,
-            self.solver.stats.steps.min(i32::MAX as u64) as i32,
-        );
-        v.set_integer(
-            V::SolverRhsEvaluations,
-            self.solver.stats.rhs_evals.min(i32::MAX as u64) as i32,
-        );
+        self.solver
+            .stats
+            .write_outputs(v, V::SolverSteps, V::SolverRhsEvaluations);
     }
 
     fn save(&self, w: &mut Writer) {

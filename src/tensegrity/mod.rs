@@ -675,14 +675,9 @@ impl Model for Tensegrity {
         v.set_boolean(V::OnGround, !free);
         v.set_real(V::InflationTime, self.inflation_time);
         v.set_real(V::CompressionWork, self.y[WORK]);
-        v.set_integer(
-            V::SolverSteps,
-            self.solver.stats.steps.min(i32::MAX as u64) as i32,
-        );
-        v.set_integer(
-            V::SolverRhsEvaluations,
-            self.solver.stats.rhs_evals.min(i32::MAX as u64) as i32,
-        );
+        self.solver
+            .stats
+            .write_outputs(v, V::SolverSteps, V::SolverRhsEvaluations);
     }
 
     fn save(&self, w: &mut Writer) {
