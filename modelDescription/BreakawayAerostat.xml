@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{b305a7cc-88fd-849a-cb97-adac41fa0065}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BreakawayAerostat" guid="{6016d9d0-c74c-5420-8007-eb50de002b95}" description="Flight of a 3500 m3 aerostat after tether breakage with emergency deflation valves (seed 000): 6-DOF ascent with added mass and cross-fin aerodynamics, point-mass descent, HWM-93 wind" author="aerostat-fmu developers" version="0.1.0" generationTool="aerostat-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BreakawayAerostat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -223,8 +223,8 @@
       <Real unit="1" min="0.0" max="5.0" start="1.2"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="burst_superpressure" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Superpressure at the hull bottom at which the envelope bursts (the gas is lost and the hull falls)">
-      <Real unit="Pa" min="0.0" max="1000000.0" start="5000.0"/>
+    <ScalarVariable name="burst_superpressure" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Superpressure at the hull bottom at which the envelope bursts (the gas is lost and the hull falls); the default 1 MPa never bursts, set the envelope&apos;s limit (e.g. 5000 Pa) to model it">
+      <Real unit="Pa" min="0.0" max="1000000.0" start="1000000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="include_jet_thrust" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Apply the valves&apos; jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)">

@@ -46,12 +46,11 @@ fn calm(holes_bottom: i32, holes_top: i32) -> Values {
 }
 
 #[test]
-fn without_holes_wind_or_burst_limit_it_climbs_to_its_static_ceiling_without_lateral_motion() {
+fn without_holes_and_wind_it_climbs_to_its_static_ceiling_without_lateral_motion() {
     // Hand calculation (physics.md §3): the hull stays full of the 539.5 kg of helium it
     // held at 1000 m; it floats where ρ_a · 3500 m³ = 1750 + 539.5 kg, ρ_a = 0.6542 kg/m³,
     // which USSA-1976 puts at 6.08 km (ρ(6000 m) = 0.6601, ρ(6100 m) = 0.6528 kg/m³).
-    let mut v = calm(0, 0);
-    v.set_real(V::BurstSuperpressure, 1.0e6); // an envelope that does not burst
+    let mut v = calm(0, 0); // the default burst limit (1 MPa) is never reached
     let mut lateral: f64 = 0.0;
     fly(&mut v, 4000.0, 10.0, |_, o| {
         lateral = lateral.max(o.real(V::East).abs())
@@ -127,10 +126,11 @@ fn jet_thrust_is_small_against_the_weight() {
 #[test]
 fn without_holes_the_envelope_bursts_and_the_payload_falls() {
     // A full hull that cannot vent: its superpressure grows as it climbs (the gas law at fixed
-    // volume: about 1 kPa per 100 m here) until the 5 kPa default burst limit, near
+    // volume: about 1 kPa per 100 m here) until a 5 kPa burst limit, near
     // 1.6 km by hand (89.9 kPa · 278.4/281.65 − 84.6 kPa ≈ 4.2 kPa at 1500 m); then the gas
     // is lost and it falls with the descent drag area, far faster than a vented descent.
     let mut v = calm(0, 0);
+    v.set_real(V::BurstSuperpressure, 5000.0);
     fly(&mut v, 4000.0, 1.0, |_, _| {});
     assert!(v.boolean(V::Burst) && v.boolean(V::Landed));
     assert_eq!(v.real(V::HeliumMass), 0.0);

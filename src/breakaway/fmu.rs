@@ -57,7 +57,7 @@ variable_table! {
     FinLiftSlope => Var::real_parameter("fin_lift_slope", 2.0, "1", 0.0, 10.0, "Fin lift-curve slope per radian (Helmbold, aspect ratio 1-2)"),
     FinEfficiency => Var::real_parameter("fin_efficiency", 0.45, "1", 0.0, 1.0, "Fin efficiency eta_f with hull interference (Jones & DeLaurier: 0.3-0.6; 0.45 calibrated on Table 3, configurations 1-2)"),
     CrossflowDragCoefficient => Var::real_parameter("crossflow_drag_coefficient", 1.2, "1", 0.0, 5.0, "Cross-flow drag coefficient C_dn of a cylinder (Jorgensen, subcritical)"),
-    BurstSuperpressure => Var::real_parameter("burst_superpressure", 5000.0, "Pa", 0.0, 1.0e6, "Superpressure at the hull bottom at which the envelope bursts (the gas is lost and the hull falls)"),
+    BurstSuperpressure => Var::real_parameter("burst_superpressure", 1.0e6, "Pa", 0.0, 1.0e6, "Superpressure at the hull bottom at which the envelope bursts (the gas is lost and the hull falls); the default 1 MPa never bursts, set the envelope's limit (e.g. 5000 Pa) to model it"),
     IncludeJetThrust => Var::boolean_parameter("include_jet_thrust", false, "Apply the valves' jet thrust in the equations of motion (the paper neglects it; valve_thrust is reported either way)"),
     AtmosphereModelVar => Var::integer_parameter("atmosphere_model", 2, 1, 2, "Atmosphere: 1 NASA Glenn, 2 US Standard Atmosphere 1976"),
     WindProfileVar => Var::string_parameter("wind_profile", "mumbai_spring", "Wind (default mumbai_spring: the season is not stated by the paper and was chosen on Table 3, configurations 1-2): none, a shipped HWM-93 profile (mumbai_winter, mumbai_spring, mumbai_summer, mumbai_autumn) or the path of a CSV file alt_m,zonal_east_mps,meridional_north_mps"),

@@ -147,9 +147,10 @@ pub struct BreakawayParams {
     /// ascent), see `tests/breakaway_table3.rs`.
     pub descent_vent_factor: f64,
     /// Superpressure at the hull bottom at which the envelope bursts (Pa). The paper names
-    /// the risk but gives no limit; the default, 5 kPa, is several times the ≈ 1 kPa a
-    /// ballonet-held hull of this size reaches before its valves open, so only a hull that
-    /// cannot vent (no holes, valves that fail) reaches it.
+    /// the risk but gives no limit, so the default (1 MPa) never bursts and a hull without
+    /// holes climbs to its static ceiling; a realistic limit is a few kPa (several times the
+    /// ≈ 1 kPa a ballonet-held hull of this size reaches before its valves open), which
+    /// only a hull that cannot vent reaches.
     pub burst_superpressure: f64,
     /// Inertia coefficients c such that I_CG,ii = c_i · m_total · V^(2/3) (assumption 6).
     /// Defaults from a uniform solid ellipsoid 40 m × 13 m: I_xx = m·2b²/5, I_yy = m(a²+b²)/5,
@@ -205,7 +206,7 @@ impl Default for BreakawayParams {
             descent_drag_area: 110.0,
             descent_added_mass_factor: 0.5,
             descent_vent_factor: 0.25,
-            burst_superpressure: 5000.0,
+            burst_superpressure: 1.0e6,
             inertia_coefficients: [0.0733, 0.3837, 0.3837],
             include_jet_thrust: false,
             aero: AeroParams::default(),
