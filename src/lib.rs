@@ -11,6 +11,7 @@ pub mod integrator;
 pub mod mission;
 pub mod model;
 pub mod models;
+pub mod roots;
 pub mod tensegrity;
 pub mod uri;
 pub mod variables;

@@ -309,7 +309,7 @@ pub fn static_lift(p: &PlantParams, h: f64, m_he: f64, m_tank: f64, eps: f64) ->
 
 /// Helium in the chambers (out of `m_total` on board, the rest in the tank) whose static
 /// lift at `h` with shortening `eps` is `lift`; clamped to [0, m_total]. The lift grows
-/// strictly with the chamber helium, so bisection finds the unique root.
+/// strictly with the chamber helium, so the bracketed search finds the unique root.
 pub fn helium_for_lift(p: &PlantParams, h: f64, m_total: f64, eps: f64, lift: f64) -> f64 {
     let g = |m: f64| static_lift(p, h, m, m_total - m, eps) - lift;
     if g(m_total) <= 0.0 {
@@ -318,16 +318,14 @@ pub fn helium_for_lift(p: &PlantParams, h: f64, m_total: f64, eps: f64, lift: f6
     if g(0.0) >= 0.0 {
         return 0.0;
     }
-    let (mut a, mut b) = (0.0, m_total);
-    for _ in 0..80 {
-        let m = 0.5 * (a + b);
-        if g(m) < 0.0 {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-    0.5 * (a + b)
+    crate::roots::illinois(
+        g,
+        0.0,
+        m_total,
+        g(0.0),
+        g(m_total),
+        1e-14 * m_total.max(1.0),
+    )
 }
 
 /// Tendon shortening in [0, eps_max] whose static lift at `h` is `lift`. The lift does not
@@ -352,16 +350,7 @@ pub fn shortening_for_lift(
     if g(eps_max) >= 0.0 {
         return eps_max;
     }
-    let (mut a, mut b) = (0.0, eps_max);
-    for _ in 0..60 {
-        let e = 0.5 * (a + b);
-        if g(e) > 0.0 {
-            a = e;
-        } else {
-            b = e;
-        }
-    }
-    0.5 * (a + b)
+    crate::roots::illinois(g, 0.0, eps_max, g(0.0), g(eps_max), 1e-14)
 }
 
 /// Helium to inflate, with an empty tank, so that the aerostat floats statically at `h`
@@ -373,19 +362,12 @@ pub fn shortening_for_lift(
 /// slack); an aerostat too heavy for `h` gets the dry mass.
 pub fn inflation_helium_mass(p: &PlantParams, h: f64) -> f64 {
     let g = |m: f64| static_lift(p, h, m, 0.0, 0.0);
-    let (mut a, mut b) = (0.0, p.m_structure + p.m_payload);
-    if g(b) < 0.0 {
+    let b = p.m_structure + p.m_payload;
+    let (ga, gb) = (g(0.0), g(b));
+    if gb < 0.0 {
         return b;
     }
-    for _ in 0..100 {
-        let m = 0.5 * (a + b);
-        if g(m) < 0.0 {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-    0.5 * (a + b)
+    crate::roots::illinois(g, 0.0, b, ga, gb, 1e-14 * b.max(1.0))
 }
 
 /// The measured inputs of one step.

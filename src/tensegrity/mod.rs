@@ -193,22 +193,11 @@ pub fn equilibrium(
         let f = Forces::new(p, &y, eps);
         (f.buoyancy - f.weight, f.volume)
     };
-    let (mut a, mut b) = (h_lo, h_hi);
-    if net(a).0 < 0.0 || net(b).0 > 0.0 {
+    let (fa, fb) = (net(h_lo).0, net(h_hi).0);
+    if fa < 0.0 || fb > 0.0 {
         return None;
     }
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if net(m).0 > 0.0 {
-            a = m;
-        } else {
-            b = m;
-        }
-        if b - a < 1e-9 {
-            break;
-        }
-    }
-    let h = 0.5 * (a + b);
+    let h = crate::roots::illinois(|h| net(h).0, h_lo, h_hi, fa, fb, 1e-9);
     Some((h, net(h).1))
 }
 
