@@ -44,8 +44,6 @@ fn breakaway_abi(fmu: &Fmu, h: f64) -> Result<Flight, String> {
     s.setup(0.0, None)?;
     s.enter_init()?;
     s.exit_init()?;
-    let landed = fmu.vr("landed");
-    let _ = landed;
     let vr = [
         fmu.vr("max_altitude"),
         fmu.vr("landing_time"),
