@@ -201,7 +201,8 @@ impl BreakawayOde {
         })
     }
 
-    fn altitude(&self, y: &[f64]) -> f64 {
+    /// Altitude of the centre of volume (m above sea level) in any phase.
+    pub fn altitude(&self, y: &[f64]) -> f64 {
         self.params.breakaway_altitude - y[2]
     }
 

@@ -266,10 +266,11 @@ fn new_solver(rtol: f64) -> Dopri5 {
 }
 
 impl Breakaway {
-    fn track(&mut self, t: f64) {
+    /// Keeps the highest altitude seen at the end of each step (the apex itself is located
+    /// as an event). Only the altitude is needed: no full evaluation of the outputs.
+    fn track(&mut self) {
         if let Some(ode) = &self.ode {
-            let out = ode.outputs(t, &self.y);
-            self.max_altitude = self.max_altitude.max(out.altitude);
+            self.max_altitude = self.max_altitude.max(ode.altitude(&self.y));
         }
     }
 
@@ -341,7 +342,7 @@ impl Model for Breakaway {
             match self.solver.advance(ode, &mut tau, &mut self.y, tau_end) {
                 Ok(Outcome::Reached) => {
                     self.tau = tau;
-                    self.track(tau);
+                    self.track();
                     return Ok(StepResult::Completed);
                 }
                 Ok(Outcome::Event { index }) => {
