@@ -186,6 +186,10 @@ pub struct Dopri5 {
     dense: DenseStep,
     /// (index, time) of the event returned by the previous call, for the re-crossing guard.
     last_event: Option<(usize, f64)>,
+    /// The time at which `k[0]` (f) and `g0` (the event functions) are valid, with the
+    /// state `carry_y`, after a call that reached its end (for [`Dopri5::advance_continue`]).
+    carry: Option<f64>,
+    carry_y: Vec<f64>,
     /// Relative tolerance (same for every component).
     pub rtol: f64,
     /// Absolute tolerance per component (length must equal the dimension).
@@ -227,6 +231,8 @@ impl Dopri5 {
                 ..DenseStep::default()
             },
             last_event: None,
+            carry: None,
+            carry_y: z(),
             rtol,
             atol: vec![atol; dim],
             h_max: f64::INFINITY,
@@ -252,6 +258,14 @@ impl Dopri5 {
         w.u64(self.stats.rhs_evals);
         w.u64(self.stats.steps);
         w.u64(self.stats.rejected);
+        // The evaluation carried over to the next call (advance_continue), so that a
+        // restored integrator does the same work, counters included.
+        w.opt_f64(self.carry);
+        if self.carry.is_some() {
+            w.f64s(&self.carry_y);
+            w.f64s(&self.k[0]);
+            w.f64s(&self.g0);
+        }
     }
 
     /// Restores what [`Self::save`] wrote. The dense output is invalidated.
@@ -267,10 +281,23 @@ impl Dopri5 {
             steps: r.u64()?,
             rejected: r.u64()?,
         };
+        let carry = r.opt_f64()?;
+        if carry.is_some() {
+            let (y, k0, g0) = (r.f64s()?, r.f64s()?, r.f64s()?);
+            if y.len() != self.dim || k0.len() != self.dim {
+                return Err(crate::codec::CodecError(
+                    "integrator state of another dimension".into(),
+                ));
+            }
+            self.carry_y = y;
+            self.k[0] = k0;
+            self.g0 = g0;
+        }
         self.h = h;
         self.last_event = last_event;
         self.stats = stats;
         self.dense.valid = false;
+        self.carry = carry;
         Ok(())
     }
 
@@ -296,6 +323,7 @@ impl Dopri5 {
     pub fn reset(&mut self) {
         self.h = 0.0;
         self.last_event = None;
+        self.carry = None;
         self.dense.valid = false;
         self.stats = Stats::default();
     }
@@ -551,6 +579,32 @@ impl Dopri5 {
         y: &mut [f64],
         t_end: f64,
     ) -> Result<Outcome, IntegratorError> {
+        self.carry = None;
+        self.advance_impl(sys, t, y, t_end)
+    }
+
+    /// As [`Dopri5::advance`], for a caller that knows the system is the same as in the
+    /// previous call (same inputs, same mode, no event handled since): if that call reached
+    /// its end at exactly this (t, y), the right-hand side and the event functions there are
+    /// taken from it (first-same-as-last across calls) instead of being evaluated again. The
+    /// results are bit-identical to [`Dopri5::advance`]; only the evaluation is saved.
+    pub fn advance_continue<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+    ) -> Result<Outcome, IntegratorError> {
+        self.advance_impl(sys, t, y, t_end)
+    }
+
+    fn advance_impl<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+    ) -> Result<Outcome, IntegratorError> {
         assert_eq!(y.len(), self.dim, "advance: state length != dimension");
         assert_eq!(
             self.atol.len(),
@@ -570,25 +624,42 @@ impl Dopri5 {
         let guard = self.last_event.take().filter(|&(_, te)| te == *t);
         let t_start = *t;
 
-        // f at the start of the call (never carried over between calls).
+        // f and the event functions at the start of the call: evaluated, or carried over
+        // from the previous call by `advance_continue`.
         if !all_finite(y) {
             return Err(IntegratorError::NonFinite { t: *t });
         }
-        sys.rhs(*t, y, &mut self.k[0]);
-        self.stats.rhs_evals += 1;
-        if !all_finite(&self.k[0]) {
-            return Err(IntegratorError::NonFinite { t: *t });
+        let nev = sys.num_events();
+        let carried = self.carry == Some(*t)
+            && self.g0.len() == nev
+            && self
+                .carry_y
+                .iter()
+                .zip(y.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        self.carry = None;
+        if !carried {
+            sys.rhs(*t, y, &mut self.k[0]);
+            self.stats.rhs_evals += 1;
+            if !all_finite(&self.k[0]) {
+                return Err(IntegratorError::NonFinite { t: *t });
+            }
         }
 
         // Events at the start of the call: remember the signs.
-        let nev = sys.num_events();
-        for v in [&mut self.g0, &mut self.g1, &mut self.gtmp] {
+        if !carried {
+            self.g0.clear();
+            self.g0.resize(nev, 0.0);
+        }
+        for v in [&mut self.g1, &mut self.gtmp] {
             v.clear();
             v.resize(nev, 0.0);
         }
         self.gsign.clear();
         if nev > 0 {
-            sys.events(*t, y, &mut self.g0);
+            if !carried {
+                sys.events(*t, y, &mut self.g0);
+            }
             self.gsign.extend(self.g0.iter().map(|&g| sign(g)));
         }
 
@@ -710,6 +781,8 @@ impl Dopri5 {
             *t = t_new;
             self.k.swap(0, 6); // FSAL
             if last {
+                self.carry_y.copy_from_slice(y);
+                self.carry = Some(*t);
                 return Ok(Outcome::Reached);
             }
         }
@@ -1057,5 +1130,58 @@ mod tests {
         );
         assert_eq!((t, y[0]), (1.0 + 1e-13, 1.0));
         assert_eq!(s.stats, Stats::default(), "no work for a zero-length step");
+    }
+
+    #[test]
+    fn continuing_calls_reuse_the_last_evaluation_and_give_the_same_bits() {
+        // Van der Pol (mu = 1) with an event on x = 0, stepped in 0.5 s calls: advance and
+        // advance_continue must agree bit for bit, the latter with one RHS and one event
+        // evaluation fewer per call after the first.
+        struct Vdp(u64);
+        impl OdeSystem for Vdp {
+            fn rhs(&mut self, _t: f64, y: &[f64], d: &mut [f64]) {
+                d[0] = y[1];
+                d[1] = (1.0 - y[0] * y[0]) * y[1] - y[0];
+            }
+            fn num_events(&self) -> usize {
+                1
+            }
+            fn events(&mut self, _t: f64, y: &[f64], g: &mut [f64]) {
+                self.0 += 1;
+                g[0] = y[0];
+            }
+        }
+        let run = |cont: bool| {
+            let mut sys = Vdp(0);
+            let mut ig = Dopri5::new(2, 1e-10, 1e-12);
+            let (mut t, mut y) = (0.0, [2.0, 0.0]);
+            let mut events = 0;
+            while t < 20.0 {
+                let te = (t + 0.5f64).min(20.0);
+                let r = if cont {
+                    ig.advance_continue(&mut sys, &mut t, &mut y, te)
+                } else {
+                    ig.advance(&mut sys, &mut t, &mut y, te)
+                };
+                if let Outcome::Event { .. } = r.unwrap() {
+                    events += 1;
+                }
+            }
+            (y, ig.stats, sys.0, events)
+        };
+        let (ya, sa, ea, na) = run(false);
+        let (yb, sb, eb, nb) = run(true);
+        assert_eq!(ya[0].to_bits(), yb[0].to_bits());
+        assert_eq!(ya[1].to_bits(), yb[1].to_bits());
+        assert_eq!(na, nb);
+        assert!(na > 0);
+        assert_eq!(sa.steps, sb.steps);
+        // Calls that start where the previous one reached its end (not after an event).
+        assert!(sb.rhs_evals < sa.rhs_evals && eb < ea, "{sa:?} {sb:?}");
+        assert!(
+            sa.rhs_evals - sb.rhs_evals >= 30,
+            "{}",
+            sa.rhs_evals - sb.rhs_evals
+        );
     }
 }

@@ -236,6 +236,10 @@ pub struct Breakaway {
     apex_time: f64,
     landing_time: f64,
     impact_velocity: f64,
+    /// Inputs of the last step that reached its end; the same inputs next step let the
+    /// integrator carry its last evaluation over (not part of the FMU state: a restored
+    /// instance evaluates again and gets the same bits).
+    stepped_inputs: Option<(f64, f64)>,
 }
 
 impl Default for Breakaway {
@@ -251,6 +255,7 @@ impl Default for Breakaway {
             apex_time: 0.0,
             landing_time: 0.0,
             impact_velocity: 0.0,
+            stepped_inputs: None,
         }
     }
 }
@@ -337,10 +342,20 @@ impl Model for Breakaway {
         let mut tau = t - start;
         let tau_end = t_end - start;
         let mut events = 0;
+        let inputs = (values.real(V::WindNorth), values.real(V::WindEast));
+        let mut continuing = self.stepped_inputs.take() == Some(inputs);
         loop {
             let ode = self.ode.as_mut().expect("initialized");
-            match self.solver.advance(ode, &mut tau, &mut self.y, tau_end) {
+            let advanced = if continuing {
+                self.solver
+                    .advance_continue(ode, &mut tau, &mut self.y, tau_end)
+            } else {
+                self.solver.advance(ode, &mut tau, &mut self.y, tau_end)
+            };
+            continuing = false;
+            match advanced {
                 Ok(Outcome::Reached) => {
+                    self.stepped_inputs = Some(inputs);
                     self.tau = tau;
                     self.track();
                     return Ok(StepResult::Completed);
@@ -448,6 +463,10 @@ impl Model for Breakaway {
         w.f64(self.impact_velocity);
         w.f64(self.solver.rtol);
         self.solver.save(w);
+        w.bool(self.stepped_inputs.is_some());
+        let (wn, we) = self.stepped_inputs.unwrap_or((0.0, 0.0));
+        w.f64(wn);
+        w.f64(we);
         // The wind profile itself, so that a state restores without the resources folder.
         match &self.ode {
             Some(o) => {
@@ -474,6 +493,9 @@ impl Model for Breakaway {
         let rtol = r.f64()?;
         let mut solver = new_solver(rtol);
         solver.load(r)?;
+        let has_inputs = r.bool()?;
+        let inputs = (r.f64()?, r.f64()?);
+        let stepped_inputs = has_inputs.then_some(inputs);
         let ode = if r.bool()? {
             let alts = r.f64s()?;
             let east = r.f64s()?;
@@ -502,6 +524,7 @@ impl Model for Breakaway {
             apex_time,
             landing_time,
             impact_velocity,
+            stepped_inputs,
         };
         Ok(())
     }

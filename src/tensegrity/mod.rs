@@ -388,6 +388,9 @@ pub struct Tensegrity {
     bottle_temperature: f64,
     rate: f64,
     eps: f64,
+    /// Inputs of the last step that reached its end (see `Dopri5::advance_continue`); not
+    /// part of the FMU state, which restores to the same bits without it.
+    stepped_inputs: Option<(f64, f64)>,
 }
 
 impl Default for Tensegrity {
@@ -402,6 +405,7 @@ impl Default for Tensegrity {
             bottle_temperature: 288.15,
             rate: 0.0,
             eps: 0.0,
+            stepped_inputs: None,
         }
     }
 }
@@ -604,6 +608,7 @@ impl Model for Tensegrity {
         let (y_backup, mode_backup) = (self.y, self.mode);
         let mut time = t;
         let mut guard = 0;
+        let mut continuing = self.stepped_inputs.take() == Some((rate, eps));
         while time < t_end {
             let mut sys = Rhs {
                 p: &self.p,
@@ -612,8 +617,18 @@ impl Model for Tensegrity {
                 eps,
                 bottle_temperature: self.bottle_temperature,
             };
-            match self.solver.advance(&mut sys, &mut time, &mut self.y, t_end) {
-                Ok(Outcome::Reached) => break,
+            let advanced = if continuing {
+                self.solver
+                    .advance_continue(&mut sys, &mut time, &mut self.y, t_end)
+            } else {
+                self.solver.advance(&mut sys, &mut time, &mut self.y, t_end)
+            };
+            continuing = false;
+            match advanced {
+                Ok(Outcome::Reached) => {
+                    self.stepped_inputs = Some((rate, eps));
+                    break;
+                }
                 Ok(Outcome::Event { index }) => self.handle_event(ctx, index, time),
                 Err(e) => {
                     self.y = y_backup;
@@ -680,6 +695,10 @@ impl Model for Tensegrity {
         w.f64s(&self.solver.atol);
         w.f64(self.solver.rtol);
         self.solver.save(w);
+        w.bool(self.stepped_inputs.is_some());
+        let (rate, eps) = self.stepped_inputs.unwrap_or((0.0, 0.0));
+        w.f64(rate);
+        w.f64(eps);
     }
 
     fn load(&mut self, r: &mut Reader, values: &Values) -> Result<(), CodecError> {
@@ -702,6 +721,9 @@ impl Model for Tensegrity {
         self.solver = Dopri5::new(N, rtol, 1e-12);
         self.solver.atol = atol;
         self.solver.load(r)?;
+        let has_inputs = r.bool()?;
+        let inputs = (r.f64()?, r.f64()?);
+        self.stepped_inputs = has_inputs.then_some(inputs);
         Ok(())
     }
 }
