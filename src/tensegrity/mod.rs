@@ -430,7 +430,7 @@ impl Tensegrity {
 
     /// Free flight if the net lift (or the motion) carries the aerostat up, else rest.
     fn settle_on_ground(&mut self, ctx: &Context, t: f64) {
-        self.y[H] = self.p.h_ground.max(self.y[H].min(self.p.h_ground));
+        self.y[H] = self.p.h_ground;
         self.y[VEL] = 0.0;
         let f = self.forces();
         if f.buoyancy > f.weight {
