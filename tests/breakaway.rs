@@ -176,3 +176,15 @@ fn a_ground_above_the_breakaway_point_is_reached_on_the_way_down() {
     assert!((v.real(V::Altitude) - 1500.0).abs() < 1e-6);
     assert!(v.real(V::MaxAltitude) > 4000.0);
 }
+
+#[test]
+fn a_ground_above_the_apex_ends_the_flight_at_the_apex() {
+    // A ground at 9 km is never reached from below: the flight ends when the aerostat starts
+    // to fall (its landing time is the apex time), rather than falling forever.
+    let mut v = Values::from_table(VARIABLES);
+    v.set_real(V::GroundAltitude, 9000.0);
+    fly(&mut v, 4000.0, 5.0, |_, _| {});
+    assert!(v.boolean(V::Landed));
+    assert!(v.real(V::LandingTime) > 0.0);
+    assert_eq!(v.real(V::LandingTime), v.real(V::ApexTime));
+}

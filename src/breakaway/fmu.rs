@@ -222,6 +222,8 @@ pub fn params_from_values(v: &Values) -> Result<(BreakawayParams, AtmosphereMode
     Ok((p, atmosphere))
 }
 
+type Ybuf = [f64; STATE_DIM];
+
 /// The BreakawayAerostat model.
 pub struct Breakaway {
     ode: Option<BreakawayOde>,
@@ -277,6 +279,20 @@ impl Breakaway {
         if let Some(ode) = &self.ode {
             self.max_altitude = self.max_altitude.max(ode.altitude(&self.y));
         }
+    }
+
+    /// Puts back the state saved at the start of a step that failed.
+    fn restore(&mut self, b: (Ybuf, Phase, bool, f64, f64, f64)) {
+        let (y, phase, burst, tau, max_altitude, apex_time) = b;
+        self.y = y;
+        if let Some(ode) = self.ode.as_mut() {
+            ode.phase = phase;
+            ode.burst = burst;
+        }
+        self.tau = tau;
+        self.max_altitude = max_altitude;
+        self.apex_time = apex_time;
+        self.stepped_inputs = None;
     }
 
     fn build(values: &Values, wind: WindProfile) -> Result<(BreakawayOde, bool), ModelError> {
@@ -336,8 +352,14 @@ impl Model for Breakaway {
             return Ok(StepResult::Completed);
         }
         // Integrate in time since breakage (the experiment's start), as the ODE expects.
-        let y_backup = self.y;
-        let phase_backup = ode.phase;
+        let backup = (
+            self.y,
+            ode.phase,
+            ode.burst,
+            self.tau,
+            self.max_altitude,
+            self.apex_time,
+        );
         let start = self.start_time;
         let mut tau = t - start;
         let tau_end = t_end - start;
@@ -374,14 +396,16 @@ impl Model for Breakaway {
                                 out.altitude, out.superpressure
                             ));
                         }
-                        if before == Phase::Ascent6Dof && ode.phase != Phase::Landed {
+                        if before == Phase::Ascent6Dof && index != EV_TOUCHDOWN {
                             self.apex_time = tau;
                             ctx.logger.event(&format!(
                                 "t = {tau:.3} s: apex at {:.1} m, {:.1} kg of helium left; descent",
                                 out.altitude, out.helium_mass
                             ));
                         }
-                        if index == EV_TOUCHDOWN && ode.phase == Phase::Landed {
+                        // Touchdown, or a descent that starts below a ground higher than
+                        // the breakaway point.
+                        if ode.phase == Phase::Landed {
                             self.landing_time = tau;
                             self.impact_velocity = -out.vertical_velocity;
                             ctx.logger.event(&format!(
@@ -396,19 +420,13 @@ impl Model for Breakaway {
                     }
                 }
                 Err(e) => {
-                    self.y = y_backup;
-                    if let Some(ode) = self.ode.as_mut() {
-                        ode.phase = phase_backup;
-                    }
+                    self.restore(backup);
                     return Err(ModelError::discard(format!("integration failed: {e}")));
                 }
             }
             events += 1;
             if events > 10_000 {
-                self.y = y_backup;
-                if let Some(ode) = self.ode.as_mut() {
-                    ode.phase = phase_backup;
-                }
+                self.restore(backup);
                 return Err(ModelError::discard("more than 10000 events in one step"));
             }
         }
