@@ -94,22 +94,10 @@ fn fly(variant: i32, setup: impl FnOnce(&mut Values)) -> Run {
     let mut release_time = f64::NAN;
     let mut t = 0.0;
     while t < 12.0 * 3600.0 {
-        pv.set_real(
-            ts::V::HeliumTransferRate,
-            cv.real(ms::V::HeliumTransferRate),
-        );
-        pv.set_real(ts::V::TendonShortening, cv.real(ms::V::TendonShortening));
+        ms::feed_plant(&cv, &mut pv);
         plant.do_step(&ctx, &pv, t, t + DT).unwrap();
         plant.write_outputs(&mut pv);
-        cv.set_boolean(ms::V::Released, pv.boolean(ts::V::Released));
-        cv.set_real(ms::V::AltitudeIn, pv.real(ts::V::Altitude));
-        cv.set_real(ms::V::VerticalVelocityIn, pv.real(ts::V::VerticalVelocity));
-        cv.set_real(ms::V::HeliumMassIn, pv.real(ts::V::HeliumMass));
-        cv.set_real(
-            ms::V::TankHeliumMassIn,
-            pv.real(ts::V::OnboardTankHeliumMass),
-        );
-        cv.set_real(ms::V::VolumeIn, pv.real(ts::V::Volume));
+        ms::feed_controller(&pv, &mut cv);
         ctrl.do_step(&ctx, &cv, t, t + DT).unwrap();
         ctrl.write_outputs(&mut cv);
         t += DT;

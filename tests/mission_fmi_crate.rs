@@ -136,18 +136,14 @@ fn fly_fmi_crate(variant: i32) -> Vec<Sample> {
     plant.enter_initialization_mode().unwrap();
     plant.exit_initialization_mode().unwrap();
 
-    // Plant output -> controller input, all Real but `released`.
-    let links = [
-        ("altitude", "altitude"),
-        ("vertical_velocity", "vertical_velocity"),
-        ("helium_mass", "helium_mass"),
-        ("onboard_tank_helium_mass", "onboard_tank_helium_mass"),
-        ("volume", "volume"),
-    ]
-    .map(|(from, to)| (p(from), c(to)));
-    let (rate_c, eps_c) = (c("helium_transfer_rate"), c("tendon_shortening"));
-    let (rate_p, eps_p) = (p("helium_transfer_rate"), p("tendon_shortening"));
-    let (released_p, released_c) = (p("released"), c("released"));
+    // Plant output -> controller input (the mission module's table, same names on both
+    // sides): the Boolean `released` first, then Reals.
+    let (released, measured) = ms::PLANT_TO_CONTROLLER.split_first().unwrap();
+    let links: Vec<(u32, u32)> = measured.iter().map(|n| (p(n), c(n))).collect();
+    let [rate, eps] = ms::CONTROLLER_TO_PLANT;
+    let (rate_c, eps_c) = (c(rate), c(eps));
+    let (rate_p, eps_p) = (p(rate), p(eps));
+    let (released_p, released_c) = (p(released), c(released));
     let (stage_c, dp_p) = (c("stage"), p("pressure_difference"));
 
     let mut out = Vec::new();
@@ -159,7 +155,7 @@ fn fly_fmi_crate(variant: i32) -> Vec<Sample> {
         let mut released = [0];
         plant.get_boolean(&[released_p], &mut released).unwrap();
         ctrl.set_boolean(&[released_c], &released).unwrap();
-        for (from, to) in links {
+        for &(from, to) in &links {
             let v = real(&mut plant, from);
             set_real(&mut ctrl, to, v);
         }
@@ -215,22 +211,10 @@ fn fly_in_process(variant: i32) -> Vec<Sample> {
     let mut out = Vec::new();
     let mut t = 0.0;
     while t < T_MAX {
-        pv.set_real(
-            ts::V::HeliumTransferRate,
-            cv.real(ms::V::HeliumTransferRate),
-        );
-        pv.set_real(ts::V::TendonShortening, cv.real(ms::V::TendonShortening));
+        ms::feed_plant(&cv, &mut pv);
         plant.do_step(&ctx, &pv, t, t + DT).unwrap();
         plant.write_outputs(&mut pv);
-        cv.set_boolean(ms::V::Released, pv.boolean(ts::V::Released));
-        cv.set_real(ms::V::AltitudeIn, pv.real(ts::V::Altitude));
-        cv.set_real(ms::V::VerticalVelocityIn, pv.real(ts::V::VerticalVelocity));
-        cv.set_real(ms::V::HeliumMassIn, pv.real(ts::V::HeliumMass));
-        cv.set_real(
-            ms::V::TankHeliumMassIn,
-            pv.real(ts::V::OnboardTankHeliumMass),
-        );
-        cv.set_real(ms::V::VolumeIn, pv.real(ts::V::Volume));
+        ms::feed_controller(&pv, &mut cv);
         ctrl.do_step(&ctx, &cv, t, t + DT).unwrap();
         ctrl.write_outputs(&mut cv);
         t += DT;

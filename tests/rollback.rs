@@ -21,21 +21,6 @@ const END: f64 = 900.0;
 const STATES_PER_MODEL: usize = 12;
 const SEED: u64 = 0x0B5E_55ED_2024_0005;
 
-struct Rng(u64);
-impl Rng {
-    /// SplitMix64.
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
-
 fn slave(info: &'static ModelInfo, name: &str) -> Slave {
     Slave::instantiate(info, Options::with_resources(name))
         .unwrap_or_else(|e| panic!("{:?}", e.log))

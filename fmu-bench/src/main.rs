@@ -159,23 +159,14 @@ fn tensegrity_mission(plant_fmu: &Fmu, ctrl_fmu: &Fmu, variant: i32) -> Result<M
     const DT: f64 = 10.0;
     const LANDED: i32 = 9;
     let (p, c) = (plant_fmu, ctrl_fmu);
-    let p_in = [p.vr("helium_transfer_rate"), p.vr("tendon_shortening")];
-    let c_cmd = [c.vr("helium_transfer_rate"), c.vr("tendon_shortening")];
-    let p_meas = [
-        p.vr("altitude"),
-        p.vr("vertical_velocity"),
-        p.vr("helium_mass"),
-        p.vr("onboard_tank_helium_mass"),
-        p.vr("volume"),
-    ];
-    let c_meas = [
-        c.vr("altitude"),
-        c.vr("vertical_velocity"),
-        c.vr("helium_mass"),
-        c.vr("onboard_tank_helium_mass"),
-        c.vr("volume"),
-    ];
-    let (p_released, c_released) = (p.vr("released"), c.vr("released"));
+    // The connection table of the mission module: the released flag first, then Reals.
+    use aerostat_fmu::mission::{CONTROLLER_TO_PLANT, PLANT_TO_CONTROLLER};
+    let p_in = CONTROLLER_TO_PLANT.map(|n| p.vr(n));
+    let c_cmd = CONTROLLER_TO_PLANT.map(|n| c.vr(n));
+    let (released, measured) = PLANT_TO_CONTROLLER.split_first().expect("not empty");
+    let p_meas: Vec<u32> = measured.iter().map(|n| p.vr(n)).collect();
+    let c_meas: Vec<u32> = measured.iter().map(|n| c.vr(n)).collect();
+    let (p_released, c_released) = (p.vr(released), c.vr(released));
     let c_stage = c.vr("stage");
     let t0 = Instant::now();
     let ctrl = c.instantiate("controller")?;

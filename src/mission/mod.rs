@@ -370,6 +370,43 @@ pub fn inflation_helium_mass(p: &PlantParams, h: f64) -> f64 {
     crate::roots::illinois(g, 0.0, b, ga, gb, 1e-14 * b.max(1.0))
 }
 
+/// How the controller is connected to the `TensegrityAerostat` plant, by variable name
+/// (the names are the same on both sides): the plant outputs the controller reads, and the
+/// controller outputs the plant takes as inputs. The plant's `initial_helium_mass` is set from
+/// the controller's `inflation_helium_mass`, with `inflate_from_ground_tank` = true.
+pub const PLANT_TO_CONTROLLER: [&str; 6] = [
+    "released",
+    "altitude",
+    "vertical_velocity",
+    "helium_mass",
+    "onboard_tank_helium_mass",
+    "volume",
+];
+/// See [`PLANT_TO_CONTROLLER`].
+pub const CONTROLLER_TO_PLANT: [&str; 2] = ["helium_transfer_rate", "tendon_shortening"];
+
+/// The plant's outputs into the controller's inputs (in process, the connection of
+/// [`PLANT_TO_CONTROLLER`]).
+pub fn feed_controller(plant: &Values, controller: &mut Values) {
+    use crate::tensegrity::V as P;
+    controller.set_boolean(V::Released, plant.boolean(P::Released));
+    controller.set_real(V::AltitudeIn, plant.real(P::Altitude));
+    controller.set_real(V::VerticalVelocityIn, plant.real(P::VerticalVelocity));
+    controller.set_real(V::HeliumMassIn, plant.real(P::HeliumMass));
+    controller.set_real(V::TankHeliumMassIn, plant.real(P::OnboardTankHeliumMass));
+    controller.set_real(V::VolumeIn, plant.real(P::Volume));
+}
+
+/// The controller's commands into the plant's inputs ([`CONTROLLER_TO_PLANT`]).
+pub fn feed_plant(controller: &Values, plant: &mut Values) {
+    use crate::tensegrity::V as P;
+    plant.set_real(
+        P::HeliumTransferRate,
+        controller.real(V::HeliumTransferRate),
+    );
+    plant.set_real(P::TendonShortening, controller.real(V::TendonShortening));
+}
+
 /// The measured inputs of one step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Inputs {
