@@ -244,7 +244,8 @@ impl Dopri5 {
     }
 
     /// Writes the state that carries over between `advance` calls (step size, event guard,
-    /// counters) for an FMU state; work buffers and tolerances are not part of it.
+    /// counters, the evaluation kept for `advance_continue`) for an FMU state; the other work
+    /// buffers and the tolerances are not part of it.
     pub fn save(&self, w: &mut crate::codec::Writer) {
         w.f64(self.h);
         match self.last_event {

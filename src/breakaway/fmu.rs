@@ -239,8 +239,8 @@ pub struct Breakaway {
     landing_time: f64,
     impact_velocity: f64,
     /// Inputs of the last step that reached its end; the same inputs next step let the
-    /// integrator carry its last evaluation over (not part of the FMU state: a restored
-    /// instance evaluates again and gets the same bits).
+    /// integrator carry its last evaluation over (`Dopri5::advance_continue`). Saved in the
+    /// FMU state with the carried evaluation, so a restored instance does the same work.
     stepped_inputs: Option<(f64, f64)>,
 }
 

@@ -388,8 +388,8 @@ pub struct Tensegrity {
     bottle_temperature: f64,
     rate: f64,
     eps: f64,
-    /// Inputs of the last step that reached its end (see `Dopri5::advance_continue`); not
-    /// part of the FMU state, which restores to the same bits without it.
+    /// Inputs of the last step that reached its end (see `Dopri5::advance_continue`); saved
+    /// in the FMU state with the carried evaluation, so a restored instance does the same work.
     stepped_inputs: Option<(f64, f64)>,
 }
 
