@@ -175,13 +175,17 @@ fn entry(fmu: &Path, name: &str) -> Vec<u8> {
 }
 
 /// The copies of the three FMI 3.0 FMUs without the refused attributes, written once per
-/// test run.
+/// test process. nextest runs each test in a process of its own, several at once, so each
+/// copy is written under a name of this process's and renamed into place: a test that
+/// loads a copy never sees one half written by another process.
 fn copy_of(id: &str) -> PathBuf {
     static WRITTEN: OnceLock<()> = OnceLock::new();
     let dir = work_dir();
     WRITTEN.get_or_init(|| {
         for m in [BREAKAWAY, TENSEGRITY, MISSION] {
-            write_copy(&shipped(m, true), &dir.join(format!("{m}.fmu")), &REFUSED);
+            let part = dir.join(format!("{m}.fmu.{}.part", std::process::id()));
+            write_copy(&shipped(m, true), &part, &REFUSED);
+            std::fs::rename(&part, dir.join(format!("{m}.fmu"))).unwrap();
         }
     });
     dir.join(format!("{id}.fmu"))
