@@ -29,6 +29,16 @@ pub trait OdeSystem {
     }
     /// Event functions g_i(t, y); an event is a sign change of g_i over an accepted step.
     fn events(&mut self, _t: f64, _y: &[f64], _g: &mut [f64]) {}
+    /// [`OdeSystem::rhs`], as the integrator calls it. `before_events` is true where the
+    /// event functions may be evaluated next at the same (t, y): the start of a call and
+    /// the last stage of a step (first same as last). A system whose event functions share
+    /// work with its right-hand side may keep that work there; it must still check that
+    /// `events` is called at that `y`. The result must be the one of `rhs`.
+    #[inline]
+    fn rhs_stage(&mut self, t: f64, y: &[f64], dydt: &mut [f64], before_events: bool) {
+        let _ = before_events;
+        self.rhs(t, y, dydt)
+    }
 }
 
 /// Work counters, cumulative over the life of the integrator (until [`Dopri5::reset`]).
@@ -449,7 +459,7 @@ impl Dopri5 {
             if !all_finite(yt) {
                 return false;
             }
-            sys.rhs(tt, yt, k);
+            sys.rhs_stage(tt, yt, k, last);
             *evals += 1;
             !last || all_finite(k)
         };
@@ -691,7 +701,7 @@ impl Dopri5 {
                 .all(|(a, b)| a.to_bits() == b.to_bits());
         self.carry = None;
         if !carried {
-            sys.rhs(*t, y, &mut self.k[0]);
+            sys.rhs_stage(*t, y, &mut self.k[0], true);
             self.stats.rhs_evals += 1;
             if !all_finite(&self.k[0]) {
                 return Err(IntegratorError::NonFinite { t: *t });

@@ -183,6 +183,10 @@ struct Rhs<'a> {
     /// it stays off until the next step, so that a tank whose pressure follows the
     /// chambers' does not chatter across the boundary inside one step.
     transfer_stopped: bool,
+    /// The forces of the last right-hand side and the state they were computed at: the
+    /// event functions are evaluated at the state of the step's last stage (first same as
+    /// last) and at the start of a call, where they were just computed.
+    memo: Option<([f64; N], Forces)>,
 }
 
 impl<'a> Rhs<'a> {
@@ -211,6 +215,7 @@ impl<'a> Rhs<'a> {
             bottle_temperature,
             nozzle,
             transfer_stopped,
+            memo: None,
         }
     }
 
@@ -327,9 +332,10 @@ impl<'a> Rhs<'a> {
     }
 }
 
-impl OdeSystem for Rhs<'_> {
-    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
-        let f = self.forces(y);
+impl Rhs<'_> {
+    /// The derivatives at `y` with the forces `f` there.
+    fn derivatives(&self, y: &[f64], f: &Forces, dy: &mut [f64]) {
+        let f = *f;
         let u = self.effective_rate(y, &f);
         let q = self.inflation_flow(y, &f);
         if self.mode == Mode::Free {
@@ -384,13 +390,33 @@ impl OdeSystem for Rhs<'_> {
             0.0
         };
     }
+}
+
+impl OdeSystem for Rhs<'_> {
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        let f = self.forces(y);
+        self.derivatives(y, &f, dy);
+    }
+
+    fn rhs_stage(&mut self, _t: f64, y: &[f64], dy: &mut [f64], before_events: bool) {
+        let f = self.forces(y);
+        if before_events {
+            let mut at = [0.0; N];
+            at.copy_from_slice(y);
+            self.memo = Some((at, f));
+        }
+        self.derivatives(y, &f, dy);
+    }
 
     fn num_events(&self) -> usize {
         N_EVENTS
     }
 
     fn events(&mut self, _t: f64, y: &[f64], g: &mut [f64]) {
-        let f = self.forces(y);
+        let f = match &self.memo {
+            Some((at, f)) if at.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits()) => *f,
+            _ => self.forces(y),
+        };
         g.fill(1.0);
         match self.mode {
             Mode::Free => g[EV_TOUCHDOWN] = y[H] - self.p.ground_altitude,
@@ -1396,4 +1422,39 @@ fn load_actuation(r: &mut Reader) -> Result<Actuation, CodecError> {
         superheat: r.f64()?,
         valves: [r.bool()?, r.bool()?],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The event functions reuse the forces of `rhs_stage(.., true)` only at that very state:
+    /// at any other state they are the ones computed afresh.
+    #[test]
+    fn events_reuse_the_last_forces_only_at_their_state() {
+        let model = Tensegrity::default();
+        let fresh = |y: &[f64]| {
+            let mut g = [0.0; N_EVENTS];
+            model.rhs().events(0.0, y, &mut g);
+            g
+        };
+        let mut y1 = model.y;
+        y1[H] += 500.0;
+        y1[M_HE] = 2.4;
+        let mut y2 = y1;
+        y2[H] += 1.0;
+        y2[VEL] = 0.3;
+        let mut sys = model.rhs();
+        let mut dy = [0.0; N];
+        let mut plain = [0.0; N];
+        sys.rhs_stage(0.0, &y1, &mut dy, true);
+        model.rhs().rhs(0.0, &y1, &mut plain);
+        assert_eq!(dy.map(f64::to_bits), plain.map(f64::to_bits));
+        let mut g = [0.0; N_EVENTS];
+        sys.events(0.0, &y1, &mut g);
+        assert_eq!(g.map(f64::to_bits), fresh(&y1).map(f64::to_bits));
+        sys.events(0.0, &y2, &mut g);
+        assert_eq!(g.map(f64::to_bits), fresh(&y2).map(f64::to_bits));
+        assert_ne!(fresh(&y1)[EV_TAUT], fresh(&y2)[EV_TAUT]);
+    }
 }
