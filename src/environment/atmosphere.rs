@@ -54,6 +54,39 @@ pub fn ambient(model: AtmosphereModel, h_m: f64) -> Ambient {
     }
 }
 
+/// Vertical gradients of the atmosphere at geometric altitude `h_m`: (dT/dh in K/m,
+/// d ln p/dh in 1/m), the derivatives of the model's own formulas (for Newton steps on
+/// equations in the altitude). NASA Glenn: T' = -0.00649, (ln p)' = 5.256 T'/T below
+/// 11 km; T' = 0, (ln p)' = -0.000157 to 25 km; T' = 0.00299, (ln p)' = -11.388 T'/T
+/// above. USSA-1976: the hydrostatic (ln p)' = -(g0 M0/R*)/T and T' = the layer's lapse,
+/// both per geopotential metre, times dH/dh = (r0/(r0 + h))². The density of either model
+/// is p/(R T), so (ln ρ)' = (ln p)' - T'/T.
+pub fn gradients(model: AtmosphereModel, h_m: f64) -> (f64, f64) {
+    match model {
+        AtmosphereModel::NasaGlenn => {
+            if h_m <= 11_000.0 {
+                let t = 15.04 - 0.00649 * h_m + 273.1;
+                (-0.00649, 5.256 * -0.00649 / t)
+            } else if h_m <= 25_000.0 {
+                (0.0, -0.000157)
+            } else {
+                let t = -131.21 + 0.00299 * h_m + 273.1;
+                (0.00299, -11.388 * 0.00299 / t)
+            }
+        }
+        AtmosphereModel::Ussa1976 => {
+            let r = EARTH_RADIUS / (EARTH_RADIUS + h_m);
+            let (t, _, _) = ussa1976(h_m);
+            let geo = EARTH_RADIUS * h_m / (EARTH_RADIUS + h_m);
+            let mut i = 0;
+            while i + 1 < USSA_LAYERS.len() && geo > USSA_LAYERS[i + 1].0 {
+                i += 1;
+            }
+            (USSA_LAYERS[i].1 * r * r, -USSA_GMR / t * r * r)
+        }
+    }
+}
+
 /// Gravity at geometric altitude `h_m`: inverse-square fall from `G0`.
 pub fn gravity(h_m: f64) -> f64 {
     let r = EARTH_RADIUS / (EARTH_RADIUS + h_m);
@@ -180,6 +213,39 @@ mod tests {
             assert!((pp / p - 1.0).abs() < 2e-4, "p({h}) = {pp}");
             assert!((rr / rho - 1.0).abs() < 2e-4, "rho({h}) = {rr}");
         }
+    }
+
+    #[test]
+    fn gradients_match_central_differences_of_the_models() {
+        // The derivatives against (f(h + 0.5) - f(h - 0.5))/1 m of the models' own T and
+        // ln p, in every layer of both (the curvature error of a 1 m difference is
+        // ~1e-9 relative, the rounding ~1e-12).
+        for model in [AtmosphereModel::NasaGlenn, AtmosphereModel::Ussa1976] {
+            for h in [
+                0.0, 2_000.0, 5_000.0, 15_000.0, 24_000.0, 28_000.0, 40_000.0,
+            ] {
+                let (a, b) = (ambient(model, h - 0.5), ambient(model, h + 0.5));
+                let (dt, dlnp) = gradients(model, h);
+                assert!(
+                    close(dt, b.temperature - a.temperature, 1e-9),
+                    "{model:?} {h}"
+                );
+                let fd = (b.pressure / a.pressure).ln();
+                assert!(
+                    (dlnp / fd - 1.0).abs() < 1e-7,
+                    "{model:?} {h}: {dlnp} vs {fd}"
+                );
+            }
+        }
+        // By hand at sea level (Glenn): T' = -0.00649 K/m, (ln p)' = 5.256 (-0.00649)/288.14
+        // = -1.18385e-4 /m, a pressure scale height of 8447 m.
+        let (dt, dlnp) = gradients(AtmosphereModel::NasaGlenn, 0.0);
+        assert_eq!(dt, -0.00649);
+        assert!(close(dlnp, -1.18385e-4, 1e-9));
+        // USSA-1976 at sea level: -g0 M0/(R* T0) = -9.80665/(287.05287 * 288.15) = -1.18561e-4.
+        let (dt, dlnp) = gradients(AtmosphereModel::Ussa1976, 0.0);
+        assert_eq!(dt, -0.0065);
+        assert!(close(dlnp, -1.18561e-4, 1e-9));
     }
 
     #[test]

@@ -16,7 +16,7 @@ pub mod energy;
 use self::aero::AeroModel;
 use self::chambers::{gas_totals, Chambers, Configuration};
 use super::variables::TensegrityParams;
-use crate::environment::atmosphere::Ambient;
+use crate::environment::atmosphere::{gradients, Ambient};
 use crate::environment::helium::{self, EquationOfState};
 
 /// Envelope volume and chamber pressure from the gas law (Eqs. 5–14).
@@ -211,13 +211,16 @@ pub fn equilibrium(
 }
 
 /// The altitude of [`equilibrium`], searched first near `guess` (a previous solution; NaN
-/// or a guess outside (h_lo, h_hi) searches the whole range):
-/// brackets of ±16 m, ±128 m, … around it, the first that holds the sign change, then the
-/// same root finder on it. The net lift is of one sign while the envelope is slack (low,
-/// where the pressure compresses the gas) and falls with altitude once it is taut, so it
-/// changes sign at most once: a smaller bracket that holds the change proves there is an
-/// equilibrium in [h_lo, h_hi] and holds the same root. A controller that tracks the
-/// equilibrium every step saves most of the evaluations.
+/// or a guess outside (h_lo, h_hi) searches the whole range).
+///
+/// From the guess, Newton's method (see [`equilibrium_by_newton`]); where it does not
+/// converge inside the range on a falling net lift, brackets of ±16 m, ±128 m, … around
+/// the guess, the first that holds the sign change, then the bracketed root finder on it.
+/// The net lift is of one sign while the envelope is slack (low, where the pressure
+/// compresses the gas) and falls with altitude once it is taut, so it changes sign at most
+/// once: a zero on the falling part, or a smaller bracket that holds the change, proves
+/// there is an equilibrium in [h_lo, h_hi] and is the same root. A controller that tracks
+/// the equilibrium every step saves most of the evaluations.
 pub fn equilibrium_altitude_near(
     p: &TensegrityParams,
     m_he: f64,
@@ -227,6 +230,11 @@ pub fn equilibrium_altitude_near(
     h_hi: f64,
     guess: f64,
 ) -> Option<f64> {
+    if guess > h_lo && guess < h_hi {
+        if let Some(h) = equilibrium_by_newton(p, m_he, m_tank, eps, h_lo, h_hi, guess) {
+            return Some(h);
+        }
+    }
     let net = |h: f64| {
         let f = statics(p, &p.ambient(h), m_he, m_tank, eps);
         f.buoyancy - f.weight
@@ -258,6 +266,55 @@ pub fn equilibrium_altitude_near(
         }
     };
     Some(crate::numerics::roots::illinois(net, a, b, ga, gb, 1e-9))
+}
+
+/// Newton's method for the altitude of [`equilibrium`] from `guess`, on the net lift over
+/// gravity, f(h) = ρ_a V − m_t (buoyancy ρ_a g V and weight m_t g share the factor g, so
+/// the root is the same). With the envelope taut (Eq. 14b) V solves
+/// k V²/V_ref + (p_a − k) V = m R T, so V' = −(V p_a' − m R T')/(2 k V/V_ref + p_a − k),
+/// and ρ_a' = ρ_a ((ln p_a)' − T'/T) for the atmosphere's ρ = p/(R_air T)
+/// ([`gradients`]); f' = ρ_a' V + ρ_a V'. Stops when a step is below 1e-6 m (Newton
+/// converges quadratically: the next one would be ~1e-16 m on the metres-to-kilometres
+/// scale of f'/f''), so it returns within rounding of the root; None where an iterate is
+/// slack (f does not depend on h there), f' is not negative, an iterate leaves
+/// (h_lo, h_hi) or eight steps do not converge: the bracketed search then decides.
+fn equilibrium_by_newton(
+    p: &TensegrityParams,
+    m_he: f64,
+    m_tank: f64,
+    eps: f64,
+    h_lo: f64,
+    h_hi: f64,
+    guess: f64,
+) -> Option<f64> {
+    let m = m_he.max(0.0);
+    let total_mass = p.structural_mass + p.payload_mass + m_he + m_tank;
+    let v_ref = reference_volume(p.design_volume, p.tendon_volume_slope, eps);
+    let (r, k) = (p.helium_gas_constant, p.volumetric_stiffness);
+    let mut h = guess;
+    for _ in 0..8 {
+        let amb = p.ambient(h);
+        let (t, p_a, rho) = (amb.temperature, amb.pressure, amb.density);
+        let (volume, _) = envelope_volume(m, r, t, p_a, v_ref, k);
+        if volume <= v_ref {
+            return None;
+        }
+        let (dt, dlnp) = gradients(p.atmosphere_model, h);
+        let dv = -(volume * p_a * dlnp - m * r * dt) / (2.0 * k * volume / v_ref + p_a - k);
+        let df = rho * (dlnp - dt / t) * volume + rho * dv;
+        if df.is_nan() || df >= 0.0 {
+            return None;
+        }
+        let step = (rho * volume - total_mass) / df;
+        h -= step;
+        if h.is_nan() || h <= h_lo || h >= h_hi {
+            return None;
+        }
+        if step.abs() <= 1e-6 {
+            return Some(h);
+        }
+    }
+    None
 }
 
 /// Everything the forces depend on at one instant.
@@ -507,5 +564,43 @@ mod tests {
             let (net_st, net_f) = (st.buoyancy - st.weight, f.buoyancy - f.weight);
             assert_eq!(net_st.to_bits(), net_f.to_bits());
         }
+    }
+
+    #[test]
+    fn newton_finds_the_bracketed_equilibrium_in_both_atmospheres() {
+        // Newton's steps from taut guesses within a few hundred metres agree with the bracketed
+        // search over the whole range (which stops on a 1e-9 m bracket) to 1e-8 m, and the
+        // aerostat floats there: buoyancy = weight (Eq. 4 at rest) to 1e-9 of the weight.
+        use crate::environment::atmosphere::AtmosphereModel;
+        for model in [AtmosphereModel::NasaGlenn, AtmosphereModel::Ussa1976] {
+            let p = TensegrityParams {
+                atmosphere_model: model,
+                ..TensegrityParams::default()
+            };
+            for (m_he, m_tank, eps) in [(2.537, 0.0, 0.0), (2.45, 0.087, 0.0), (2.537, 0.0, 0.3)] {
+                let h = equilibrium_altitude_near(&p, m_he, m_tank, eps, 0.0, 3e4, f64::NAN)
+                    .unwrap_or_else(|| panic!("{model:?} {m_he}: no equilibrium"));
+                for guess in [h, h + 3.0, h - 10.0, h + 300.0] {
+                    let newton = equilibrium_by_newton(&p, m_he, m_tank, eps, 0.0, 3e4, guess);
+                    let g = Forces::new(&p, guess, 0.0, m_he, m_tank, eps);
+                    if g.volume <= g.v_ref {
+                        // Near the slack-neutral mass the envelope is slack just below the root.
+                        assert!(newton.is_none(), "{model:?} {m_he} from {guess}");
+                        continue;
+                    }
+                    let hn = newton.unwrap_or_else(|| panic!("{model:?} {m_he} from {guess}"));
+                    assert!(
+                        (hn - h).abs() < 1e-8,
+                        "{model:?} {m_he} {guess}: {hn} vs {h}"
+                    );
+                    let f = Forces::new(&p, hn, 0.0, m_he, m_tank, eps);
+                    assert!((f.buoyancy - f.weight).abs() < 1e-9 * f.weight);
+                }
+            }
+        }
+        // A slack guess (2 km, 2.537 kg fills only 17 of 20.9 m³ there): no Newton step, the
+        // bracketed search decides.
+        let p = TensegrityParams::default();
+        assert!(equilibrium_by_newton(&p, 2.537, 0.0, 0.0, 0.0, 3e4, 2000.0).is_none());
     }
 }
