@@ -5,7 +5,9 @@
 
 use crate::environment::atmosphere::Ambient;
 use crate::models::tensegrity::physics::energy::{shortening_work, staged_compression_work};
-use crate::models::tensegrity::physics::{drag, statics};
+use crate::models::tensegrity::physics::{
+    drag, envelope_helium, reference_volume, statics, taut_reference_volume,
+};
 use crate::models::tensegrity::variables::TensegrityParams;
 
 /// Static lift (N): buoyancy minus weight at altitude `h` with `m_he` kg of helium in the
@@ -23,10 +25,45 @@ pub fn static_lift_in(p: &TensegrityParams, amb: Ambient, m_he: f64, m_tank: f64
 }
 
 /// Helium in the chambers (out of `m_total` on board, the rest in the tank) whose static
-/// lift at `h` with shortening `eps` is `lift`; clamped to [0, m_total]. The lift grows
-/// strictly with the chamber helium, so the bracketed search finds the unique root.
+/// lift at `h` with shortening `eps` is `lift`; clamped to [0, m_total]. The total mass is
+/// fixed, so the lift wants the buoyancy ρ_a g V = m_t g + lift, one volume V; the helium
+/// that fills the envelope to it is [`envelope_helium`] (the gas and envelope laws solved
+/// for the mass), unique as the volume grows strictly with the helium. Where that is not
+/// finite (a degenerate ambient state), the bracketed search on the lift decides.
 pub fn helium_for_lift(p: &TensegrityParams, h: f64, m_total: f64, eps: f64, lift: f64) -> f64 {
     let amb = p.ambient(h);
+    let m_t = p.structural_mass + p.payload_mass + m_total;
+    let volume = (m_t * amb.gravity + lift) / (amb.density * amb.gravity);
+    let v_ref = reference_volume(p.design_volume, p.tendon_volume_slope, eps);
+    let m = envelope_helium(
+        volume,
+        p.helium_gas_constant,
+        amb.temperature,
+        amb.pressure,
+        v_ref,
+        p.volumetric_stiffness,
+    );
+    if !m.is_finite() {
+        return helium_for_lift_by_search(p, amb, m_total, eps, lift);
+    }
+    if m >= m_total {
+        m_total
+    } else if m <= 0.0 {
+        0.0
+    } else {
+        m
+    }
+}
+
+/// [`helium_for_lift`] by the Illinois search on the lift in [0, m_total] (the lift grows
+/// strictly with the chamber helium, so the bracketed root is unique).
+fn helium_for_lift_by_search(
+    p: &TensegrityParams,
+    amb: Ambient,
+    m_total: f64,
+    eps: f64,
+    lift: f64,
+) -> f64 {
     let g = |m: f64| static_lift_in(p, amb, m, m_total - m, eps) - lift;
     if g(m_total) <= 0.0 {
         return m_total;
@@ -48,6 +85,10 @@ pub fn helium_for_lift(p: &TensegrityParams, h: f64, m_total: f64, eps: f64, lif
 /// grow with shortening (it falls once the envelope is taut): asking for more lift than
 /// the slack envelope gives returns the shortening at which it just becomes taut, so the
 /// tendons stay ready; asking for less than the full shortening gives returns eps_max.
+/// In between the envelope is taut at the volume V whose buoyancy ρ_a g V carries the
+/// weight and the lift; the unstressed volume that stretches to it with `m_he` is
+/// [`taut_reference_volume`], and Eq. 14c gives the shortening ε = (V0 − V_ref)/slope
+/// (the bracketed search on the lift where that is not strictly inside (0, eps_max)).
 pub fn shortening_for_lift(
     p: &TensegrityParams,
     h: f64,
@@ -61,13 +102,28 @@ pub fn shortening_for_lift(
     // 1 mN below the slack lift: the taut boundary.
     let lift = lift.min(l0 - 1e-3);
     let g = |e: f64| static_lift_in(p, amb, m_he, m_tank, e) - lift;
-    if g(0.0) <= 0.0 {
+    let (g0, g1) = (g(0.0), g(eps_max));
+    if g0 <= 0.0 {
         return 0.0;
     }
-    if g(eps_max) >= 0.0 {
+    if g1 >= 0.0 {
         return eps_max;
     }
-    crate::numerics::roots::illinois(g, 0.0, eps_max, g(0.0), g(eps_max), 1e-14)
+    let weight = (p.structural_mass + p.payload_mass + m_he + m_tank) * amb.gravity;
+    let volume = (weight + lift) / (amb.density * amb.gravity);
+    let v_ref = taut_reference_volume(
+        m_he.max(0.0),
+        p.helium_gas_constant,
+        amb.temperature,
+        amb.pressure,
+        volume,
+        p.volumetric_stiffness,
+    );
+    let e = (p.design_volume - v_ref) / p.tendon_volume_slope;
+    if e > 0.0 && e < eps_max {
+        return e;
+    }
+    crate::numerics::roots::illinois(g, 0.0, eps_max, g0, g1, 1e-14)
 }
 
 /// Helium to inflate, with an empty tank, so that the aerostat floats statically at `h`
@@ -318,6 +374,63 @@ mod tests {
         assert!((m - 2.4418).abs() < 1e-4, "{m}");
         let f = crate::models::tensegrity::physics::Forces::new(&p, 3700.0, 0.0, m, 0.0, 0.0);
         assert!(f.volume < p.design_volume && f.pressure == f.amb.pressure);
+    }
+
+    #[test]
+    fn closed_form_helium_for_a_lift_is_the_searched_one() {
+        // Slack and taut envelopes, shortened or not, lifts up and down, and requests out
+        // of reach: the closed form against the Illinois search on the lift (1e-14 kg
+        // bracket) to 1e-12 kg, and its own static lift against the lift asked to 1e-9 N.
+        // By hand, slack: the neutral helium is m_t R_air/R_He = 17.709 · 286.9/2079.3 =
+        // 2.44347 kg, and +1 N of lift wants 1/(g R_He/R_air) = 1/(9.80665 · 2079.3/286.9)
+        // = 0.014070 kg more in the chambers at sea level (taken from the tank: m_t fixed).
+        let p = TensegrityParams::default();
+        for h in [0.0, 2000.0, 3724.0, 5000.0, 8000.0] {
+            for eps in [0.0, 0.2] {
+                for lift in [-300.0, -2.0, 0.0, 1.0, 5.0, 300.0] {
+                    let m = helium_for_lift(&p, h, 2.537, eps, lift);
+                    let by_search = helium_for_lift_by_search(&p, p.ambient(h), 2.537, eps, lift);
+                    assert!(
+                        (m - by_search).abs() < 1e-12,
+                        "{h} {eps} {lift}: {m} {by_search}"
+                    );
+                    if m > 0.0 && m < 2.537 {
+                        let l = static_lift(&p, h, m, 2.537 - m, eps);
+                        assert!((l - lift).abs() < 1e-9, "{h} {eps} {lift}: {l}");
+                    }
+                }
+            }
+        }
+        let m0 = helium_for_lift(&p, 0.0, 2.537, 0.0, 0.0);
+        assert!((m0 - 2.44347).abs() < 2e-5, "{m0}");
+        let dm = helium_for_lift(&p, 0.0, 2.537, 0.0, 1.0) - m0;
+        let g = p.ambient(0.0).gravity;
+        assert!((dm - 1.0 / (g * 2079.3 / 286.9)).abs() < 1e-9, "{dm}");
+        assert!((dm - 0.014070).abs() < 1e-6, "{dm}");
+    }
+
+    #[test]
+    fn closed_form_shortening_for_a_lift_gives_that_lift() {
+        // Taut after shortening at 1978 m and 3000 m with the slack-neutral helium and a
+        // little more, lifts at 10 %, 50 % and 90 % of the way from the slack lift to that of
+        // full shortening: the static lift at the shortening found is the lift asked
+        // (1e-9 N), and the Illinois search on the lift finds the same shortening to 1e-12.
+        let p = TensegrityParams::default();
+        for (h, m_he) in [(1978.0, 2.44347), (1978.0, 2.46), (3000.0, 2.45)] {
+            let amb = p.ambient(h);
+            let l0 = static_lift_in(&p, amb, m_he, 2.537 - m_he, 0.0);
+            let l_max = static_lift_in(&p, amb, m_he, 2.537 - m_he, 0.4);
+            for f in [0.1, 0.5, 0.9] {
+                let lift = l0 - f * (l0 - l_max);
+                let e = shortening_for_lift(&p, h, m_he, 2.537 - m_he, 0.4, lift);
+                assert!(e > 0.0 && e < 0.4, "{h} {m_he} {lift}: {e}");
+                let l = static_lift_in(&p, amb, m_he, 2.537 - m_he, e);
+                assert!((l - lift).abs() < 1e-9, "{h} {m_he} {lift}: {l}");
+                let g = |x: f64| static_lift_in(&p, amb, m_he, 2.537 - m_he, x) - lift;
+                let s = crate::numerics::roots::illinois(g, 0.0, 0.4, g(0.0), g(0.4), 1e-14);
+                assert!((e - s).abs() < 1e-12, "{e} vs {s}");
+            }
+        }
     }
 
     #[test]

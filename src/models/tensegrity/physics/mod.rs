@@ -40,6 +40,28 @@ pub fn envelope_volume(m_he: f64, r_he: f64, t: f64, p_a: f64, v_ref: f64, k: f6
     (v, nrt / v)
 }
 
+/// The inverses of [`envelope_volume`] at one ambient state, for the controller's static
+/// inversions: the helium (kg) that fills the envelope of unstressed volume `v_ref` to
+/// `volume` (slack, V ≤ V_ref: the gas law m = p_a V/(R T), Eq. 14a; taut: Eq. 8 with the
+/// envelope law p − p_a = k (V/V_ref − 1) of Eq. 6, m = V (p_a + k (V/V_ref − 1))/(R T)).
+#[inline]
+pub fn envelope_helium(volume: f64, r_he: f64, t: f64, p_a: f64, v_ref: f64, k: f64) -> f64 {
+    if volume <= v_ref {
+        p_a * volume / (r_he * t)
+    } else {
+        volume * (p_a + k * (volume / v_ref - 1.0)) / (r_he * t)
+    }
+}
+
+/// The unstressed volume (m³) at which `m_he` kg of helium stretches the taut envelope to
+/// `volume` (the other inverse of [`envelope_volume`]: Eqs. 6 and 8 solved for V_ref,
+/// V_ref = k V²/(m R T − (p_a − k) V)); meaningful for `volume` below the slack volume
+/// m R T/p_a, where the envelope is taut.
+#[inline]
+pub fn taut_reference_volume(m_he: f64, r_he: f64, t: f64, p_a: f64, volume: f64, k: f64) -> f64 {
+    k * volume * volume / (m_he * r_he * t - (p_a - k) * volume)
+}
+
 /// Unstressed envelope volume with the stiff tendons shortened by `epsilon` (Eq. 14c): the
 /// paper's finite-element runs give a volume falling linearly with uniform shortening
 /// (its Fig. 5b), V_ref = V0 − slope · ε.
@@ -564,6 +586,32 @@ mod tests {
             let (net_st, net_f) = (st.buoyancy - st.weight, f.buoyancy - f.weight);
             assert_eq!(net_st.to_bits(), net_f.to_bits());
         }
+    }
+
+    #[test]
+    fn envelope_inverses_give_back_the_helium_and_the_reference_volume() {
+        // Slack at sea level: 2.537 kg fills m R T/p (by hand 14.99 m³, as above), and that
+        // volume takes back 2.537 kg. Taut at 5001 m: the 24.01 m³ of 2.537 kg (Sect. 4.2)
+        // takes back 2.537 kg and, with the design volume, V0. Round trips to 1e-12.
+        for h in [0.0, 5001.0] {
+            let (t, p, _) = glenn(h);
+            let (v, _) = envelope_volume(2.537, R_HE, t, p, V0, K);
+            assert!(
+                (envelope_helium(v, R_HE, t, p, V0, K) - 2.537).abs() < 1e-12,
+                "{h}"
+            );
+        }
+        let (t, p, _) = glenn(5001.0);
+        let (v, _) = envelope_volume(2.537, R_HE, t, p, V0, K);
+        assert!((v - 24.01).abs() < 0.03);
+        assert!((taut_reference_volume(2.537, R_HE, t, p, v, K) - V0).abs() < 1e-12);
+        // Shortened to V_ref = 16 m³ at 2000 m, where 2.537 kg would fill 18.24 m³ slack (by
+        // hand: 2.537 · 2079.3 · 275.16/79584): taut.
+        let (t, p, _) = glenn(2000.0);
+        let (v, pin) = envelope_volume(2.537, R_HE, t, p, 16.0, K);
+        assert!(pin > p, "taut");
+        assert!((taut_reference_volume(2.537, R_HE, t, p, v, K) - 16.0).abs() < 1e-12);
+        assert!((envelope_helium(v, R_HE, t, p, 16.0, K) - 2.537).abs() < 1e-12);
     }
 
     #[test]
