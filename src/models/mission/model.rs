@@ -24,8 +24,9 @@
 //! feedback.
 
 use super::physics::{
-    dead_band, helium_below_design_volume, helium_for_lift, inflation_helium_mass, predict_descent,
-    shortening_for_lift, shortening_for_superpressure, static_lift, DescentStart, Objective,
+    dead_band, helium_below_design_volume, helium_for_lift_in, inflation_helium_mass,
+    predict_descent, shortening_for_lift_in, shortening_for_superpressure, static_lift,
+    DescentStart, Objective,
 };
 use super::variables::{MissionParams, FEEDTHROUGH, V, VARIABLES};
 use crate::codec::{CodecError, Reader, Writer};
@@ -395,7 +396,8 @@ impl Mission {
         };
         let amb = p.ambient(h);
         o.static_lift = amb.density * amb.gravity * x.volume - m_t * amb.gravity;
-        o.equilibrium_helium = helium_for_lift(p, h_t, m_total, prev_eps, 0.0);
+        let amb_t = p.ambient(h_t);
+        o.equilibrium_helium = helium_for_lift_in(p, amb_t, m_total, prev_eps, 0.0);
         o.equilibrium_altitude = equilibrium_altitude_near(
             p,
             x.helium,
@@ -432,7 +434,8 @@ impl Mission {
             if by_tendons {
                 // Helium fixed just above the slack-neutral mass at the target; the
                 // tendons fly.
-                let neutral = helium_for_lift(p, h_t, m_total, 0.0, 0.0) + c.tendon_helium_margin;
+                let neutral =
+                    helium_for_lift_in(p, amb_t, m_total, 0.0, 0.0) + c.tendon_helium_margin;
                 let comply = c.variant == 3 || c.tendon_volume_limit == TendonVolumeLimit::Refuse;
                 if comply && x.volume >= p.design_volume {
                     // Shortening only for V < V0 (Sect. 3): first trim the helium below
@@ -440,9 +443,9 @@ impl Mission {
                     o.target_helium = neutral.min(helium_below_design_volume(p, h));
                 } else {
                     o.target_helium = neutral;
-                    o.target_eps = shortening_for_lift(
+                    o.target_eps = shortening_for_lift_in(
                         p,
-                        h,
+                        amb,
                         x.helium,
                         x.tank,
                         c.max_tendon_shortening,
@@ -463,7 +466,7 @@ impl Mission {
                     self.superpressure_limited = true;
                 }
             } else {
-                o.target_helium = helium_for_lift(p, h, m_total, prev_eps, o.target_lift);
+                o.target_helium = helium_for_lift_in(p, amb, m_total, prev_eps, o.target_lift);
             }
             let err = o.target_helium - x.helium;
             o.rate = if err.abs() <= c.helium_dead_band {
@@ -621,6 +624,7 @@ impl Model for Mission {
 mod tests {
     use super::*;
     use crate::environment::atmosphere::glenn;
+    use crate::models::mission::physics::{helium_for_lift, shortening_for_lift};
 
     fn defaults() -> MissionParams {
         MissionParams::default()

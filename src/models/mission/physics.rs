@@ -31,7 +31,18 @@ pub fn static_lift_in(p: &TensegrityParams, amb: Ambient, m_he: f64, m_tank: f64
 /// for the mass), unique as the volume grows strictly with the helium. Where that is not
 /// finite (a degenerate ambient state), the bracketed search on the lift decides.
 pub fn helium_for_lift(p: &TensegrityParams, h: f64, m_total: f64, eps: f64, lift: f64) -> f64 {
-    let amb = p.ambient(h);
+    helium_for_lift_in(p, p.ambient(h), m_total, eps, lift)
+}
+
+/// [`helium_for_lift`] in the ambient air `amb` (a controller sample evaluates the
+/// atmosphere at its altitude and at the target once, for all its inversions).
+pub fn helium_for_lift_in(
+    p: &TensegrityParams,
+    amb: Ambient,
+    m_total: f64,
+    eps: f64,
+    lift: f64,
+) -> f64 {
     let m_t = p.structural_mass + p.payload_mass + m_total;
     let volume = (m_t * amb.gravity + lift) / (amb.density * amb.gravity);
     let v_ref = reference_volume(p.design_volume, p.tendon_volume_slope, eps);
@@ -97,7 +108,18 @@ pub fn shortening_for_lift(
     eps_max: f64,
     lift: f64,
 ) -> f64 {
-    let amb = p.ambient(h);
+    shortening_for_lift_in(p, p.ambient(h), m_he, m_tank, eps_max, lift)
+}
+
+/// [`shortening_for_lift`] in the ambient air `amb`.
+pub fn shortening_for_lift_in(
+    p: &TensegrityParams,
+    amb: Ambient,
+    m_he: f64,
+    m_tank: f64,
+    eps_max: f64,
+    lift: f64,
+) -> f64 {
     let l0 = static_lift_in(p, amb, m_he, m_tank, 0.0);
     // 1 mN below the slack lift: the taut boundary.
     let lift = lift.min(l0 - 1e-3);
