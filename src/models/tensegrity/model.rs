@@ -186,7 +186,8 @@ struct Rhs<'a> {
     /// The forces of the last right-hand side and the state they were computed at: the
     /// event functions are evaluated at the state of the step's last stage (first same as
     /// last) and at the start of a call, where they were just computed.
-    memo: Option<([f64; N], Forces)>,
+    memo_y: [f64; N],
+    memo_f: Option<Forces>,
 }
 
 impl<'a> Rhs<'a> {
@@ -215,7 +216,8 @@ impl<'a> Rhs<'a> {
             bottle_temperature,
             nozzle,
             transfer_stopped,
-            memo: None,
+            memo_y: [0.0; N],
+            memo_f: None,
         }
     }
 
@@ -335,9 +337,8 @@ impl<'a> Rhs<'a> {
 impl Rhs<'_> {
     /// The derivatives at `y` with the forces `f` there.
     fn derivatives(&self, y: &[f64], f: &Forces, dy: &mut [f64]) {
-        let f = *f;
-        let u = self.effective_rate(y, &f);
-        let q = self.inflation_flow(y, &f);
+        let u = self.effective_rate(y, f);
+        let q = self.inflation_flow(y, f);
         if self.mode == Mode::Free {
             dy[H] = y[VEL];
             dy[VEL] = f.net() / f.inertia();
@@ -350,7 +351,7 @@ impl Rhs<'_> {
         dy[M_BOTTLE] = -q;
         // The compressor (u < 0): the isothermal bound and the staged energy share the
         // logarithm of the pressure ratio when they draw from the same pressure.
-        let p_in = self.chamber_pressure(y, &f);
+        let p_in = self.chamber_pressure(y, f);
         let mdot = -u;
         let compressing = mdot > 0.0 && f.tank_pressure > f.pressure && f.pressure > 0.0;
         let ln_ratio = if compressing {
@@ -365,7 +366,7 @@ impl Rhs<'_> {
         };
         for (j, &idx) in M_SEP.iter().enumerate() {
             dy[idx] = if self.separate[j] {
-                self.separate_chamber_rate(j + 1, y, &f, q, u)
+                self.separate_chamber_rate(j + 1, y, f, q, u)
             } else {
                 0.0
             };
@@ -399,13 +400,16 @@ impl OdeSystem for Rhs<'_> {
     }
 
     fn rhs_stage(&mut self, _t: f64, y: &[f64], dy: &mut [f64], before_events: bool) {
-        let f = self.forces(y);
         if before_events {
-            let mut at = [0.0; N];
-            at.copy_from_slice(y);
-            self.memo = Some((at, f));
+            self.memo_y.copy_from_slice(y);
+            self.memo_f = Some(self.forces(y));
+            if let Some(f) = &self.memo_f {
+                self.derivatives(y, f, dy);
+            }
+        } else {
+            let f = self.forces(y);
+            self.derivatives(y, &f, dy);
         }
-        self.derivatives(y, &f, dy);
     }
 
     fn num_events(&self) -> usize {
@@ -413,8 +417,16 @@ impl OdeSystem for Rhs<'_> {
     }
 
     fn events(&mut self, _t: f64, y: &[f64], g: &mut [f64]) {
-        let f = match &self.memo {
-            Some((at, f)) if at.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits()) => *f,
+        let f = match &self.memo_f {
+            Some(f)
+                if self
+                    .memo_y
+                    .iter()
+                    .zip(y)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()) =>
+            {
+                *f
+            }
             _ => self.forces(y),
         };
         g.fill(1.0);
