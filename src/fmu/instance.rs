@@ -173,6 +173,50 @@ fn type_index(k: Kind) -> usize {
     }
 }
 
+/// The span of value references holding every Real variable the model computes (outputs,
+/// locals, calculated parameters) before the Model Exchange variables (which are evaluated
+/// when read): the only Reals [`Model::write_outputs`] writes. Outside it lie the time
+/// (set by the core from finite, checked times), and the parameters and inputs (start
+/// values, or values that passed [`Var::check_real`]), never non-finite.
+fn computed_reals(info: &ModelInfo) -> std::ops::Range<usize> {
+    let n = (exchange::first_derived(info) as usize).min(info.variables.len());
+    let vars = &info.variables[..n];
+    let computed = |v: &Var| {
+        v.kind == Kind::Real
+            && matches!(
+                v.causality,
+                Causality::Output | Causality::Local | Causality::CalculatedParameter
+            )
+    };
+    match vars.iter().position(computed) {
+        Some(lo) => lo..vars.iter().rposition(computed).map_or(lo, |hi| hi + 1),
+        None => 0..0,
+    }
+}
+
+/// Whether every value of `xs` is finite (neither infinite nor NaN), in one branch-free pass
+/// over the bit patterns that the compiler vectorizes: a value is not finite exactly when
+/// its 11 exponent bits are all ones, and adding one to the exponent field (masked out of
+/// the value) then carries into bit 63, which no finite value reaches.
+fn all_finite(xs: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    const EXPONENT_ONE: u64 = 0x0010_0000_0000_0000;
+    let carry = |x: &f64| (x.to_bits() & EXPONENT) + EXPONENT_ONE;
+    // Eight lanes, so that the loop's own counting is shared by eight values.
+    let mut lanes = [0u64; 8];
+    let mut chunks = xs.chunks_exact(8);
+    for c in &mut chunks {
+        for (lane, x) in lanes.iter_mut().zip(c) {
+            *lane |= carry(x);
+        }
+    }
+    let rest = chunks
+        .remainder()
+        .iter()
+        .fold(0u64, |acc, x| acc | carry(x));
+    lanes.iter().fold(rest, |acc, lane| acc | lane) >> 63 == 0
+}
+
 /// How a step ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum StepEnd {
@@ -311,6 +355,9 @@ pub struct Core<L> {
     /// The first value reference of the Model Exchange variables (states, derivatives,
     /// event indicators): they are evaluated only when a get asks for one.
     first_derived: u32,
+    /// The Reals [`Model::write_outputs`] fills (see [`computed_reals`]): what
+    /// [`Self::check_outputs_finite`] scans.
+    computed: std::ops::Range<usize>,
     /// A Model Exchange instance: the outputs are evaluated when a get asks for one (the
     /// importer sets time, states and inputs many times between reads).
     model_exchange: bool,
@@ -347,6 +394,7 @@ impl<L: InstanceLog> Core<L> {
             states: StateStore::default(),
             exchange: Exchange::default(),
             first_derived: exchange::first_derived(info),
+            computed: computed_reals(info),
             model_exchange: false,
         }
     }
@@ -723,13 +771,12 @@ impl<L: InstanceLog> Core<L> {
         // derivatives, indicators) are evaluated when read, and a read refuses a
         // non-finite value.
         let n = (self.first_derived as usize).min(self.values.reals.len());
-        // Fast path, one pass over the values without the variable table: the slots of
-        // non-Real variables hold 0.0, so all finite means every Real is. It runs after
+        // Fast path, one pass over the values without the variable table: the span of the
+        // Reals the model computes (the time, the parameters and the inputs before it are
+        // finite: set only by checked setters or from finite start values), where the slots
+        // of non-Real variables hold 0.0, so all finite means every Real is. It runs after
         // every step and every set between steps.
-        if !self.values.reals[..n]
-            .iter()
-            .fold(false, |bad, x| bad | !x.is_finite())
-        {
+        if all_finite(&self.values.reals[self.computed.clone()]) {
             return Ok(());
         }
         for (i, v) in self.info.variables.iter().enumerate().take(n) {
@@ -1033,5 +1080,108 @@ impl<L: InstanceLog> Core<L> {
         self.model = p.model;
         self.exchange = p.exchange;
         (p.state, p.extra)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{all_finite, computed_reals};
+    use crate::model::variables::{Causality, Kind, Start, Values};
+    use crate::model::{Context, NoLog};
+
+    /// `check_outputs_finite` scans only [`computed_reals`]: every Real outside it must be
+    /// one that is finite by construction, and `write_outputs` must leave it alone.
+    #[test]
+    fn write_outputs_writes_only_the_computed_reals() {
+        for info in crate::models::all() {
+            let span = computed_reals(info);
+            assert!(!span.is_empty(), "{}", info.model_identifier);
+            let n = (super::exchange::first_derived(info) as usize).min(info.variables.len());
+            for (i, v) in info.variables.iter().enumerate().take(n) {
+                if v.kind != Kind::Real || span.contains(&i) {
+                    continue;
+                }
+                assert!(
+                    matches!(
+                        v.causality,
+                        Causality::Parameter | Causality::Input | Causality::Independent
+                    ),
+                    "{}: {} outside {span:?}",
+                    info.model_identifier,
+                    v.name
+                );
+                if let Start::Real(x) = v.start {
+                    assert!(
+                        x.is_finite(),
+                        "{}: {} starts at {x}",
+                        info.model_identifier,
+                        v.name
+                    );
+                }
+            }
+            let outside = |values: &Values| -> Vec<u64> {
+                (0..n)
+                    .filter(|i| !span.contains(i))
+                    .map(|i| values.reals[i].to_bits())
+                    .collect()
+            };
+            let resources = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
+            let ctx = Context {
+                logger: &NoLog,
+                resource_dir: Some(&resources),
+                tolerance: None,
+            };
+            let mut values = Values::from_table(info.variables);
+            let start = outside(&values);
+            let mut model = (info.create)();
+            model.write_outputs(&mut values);
+            assert_eq!(outside(&values), start, "{}", info.model_identifier);
+            model.initialize(&ctx, &values, 0.0).unwrap();
+            model.write_outputs(&mut values);
+            assert_eq!(outside(&values), start, "{}", info.model_identifier);
+            let mut t = 0.0;
+            for _ in 0..20 {
+                model.do_step(&ctx, &values, t, t + 10.0).unwrap();
+                t += 10.0;
+                model.write_outputs(&mut values);
+                assert_eq!(outside(&values), start, "{}", info.model_identifier);
+            }
+        }
+    }
+
+    #[test]
+    fn all_finite_agrees_with_is_finite() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.5e300,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            f64::from_bits(1), // the smallest subnormal
+            -f64::from_bits(0x000f_ffff_ffff_ffff),
+            f64::from_bits(0x7fef_ffff_ffff_ffff),
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001), // a signalling NaN
+            f64::from_bits(0xffff_ffff_ffff_ffff),
+        ];
+        for &x in &specials {
+            assert_eq!(
+                all_finite(&[x]),
+                x.is_finite(),
+                "{x:e} ({:#x})",
+                x.to_bits()
+            );
+            for &y in &specials {
+                let xs = [1.0, x, 2.0, y, 3.0];
+                let expected = xs.iter().all(|v| v.is_finite());
+                assert_eq!(all_finite(&xs), expected, "{x:e}, {y:e}");
+            }
+        }
+        assert!(all_finite(&[]));
     }
 }
