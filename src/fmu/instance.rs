@@ -412,18 +412,27 @@ impl<L: InstanceLog> Core<L> {
         Err(status)
     }
 
+    /// The variable `vr` if it is one of type `kind`. Inlined into every get and set, per
+    /// value; the refusal, which formats its message, is kept out of line.
+    #[inline]
     fn var(&self, fname: &str, vr: u32, kind: Kind) -> CallResult<&'static Var> {
         match self.info.variables.get(vr as usize) {
             Some(v) if v.kind == kind => Ok(v),
-            _ => self.fail(
-                Status::Error,
-                format!(
-                    "{fname}: value reference {vr} is not a {} variable of {}",
-                    self.type_names[type_index(kind)],
-                    self.info.model_identifier
-                ),
-            ),
+            _ => self.not_a_variable(fname, vr, kind),
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn not_a_variable<T>(&self, fname: &str, vr: u32, kind: Kind) -> CallResult<T> {
+        self.fail(
+            Status::Error,
+            format!(
+                "{fname}: value reference {vr} is not a {} variable of {}",
+                self.type_names[type_index(kind)],
+                self.info.model_identifier
+            ),
+        )
     }
 
     // ---- experiment and initialization ---------------------------------------------
@@ -603,10 +612,19 @@ impl<L: InstanceLog> Core<L> {
         Ok(&self.string_cache)
     }
 
+    /// Whether `v` may be set now (inlined, per value; the refusal out of line).
+    #[inline]
     fn check_settable(&self, at: Access, v: &Var, vr: u32) -> CallResult {
         if settable(v, at.rule) {
-            return Ok(());
+            Ok(())
+        } else {
+            self.not_settable(at, v, vr)
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn not_settable(&self, at: Access, v: &Var, vr: u32) -> CallResult {
         let why = match v.causality {
             Causality::Output | Causality::CalculatedParameter | Causality::Independent => {
                 format!("it is {}", v.causality.xml_name())

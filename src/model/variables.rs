@@ -372,7 +372,37 @@ impl Var {
 
     /// Checks a Real value against finiteness and the physical range; the message names
     /// the variable, the value and the range.
+    #[inline]
     pub fn check_real(&self, value: f64) -> Result<(), String> {
+        if value.is_finite() && self.within_range(value) {
+            Ok(())
+        } else {
+            self.refuse_real(value)
+        }
+    }
+
+    /// Checks a value (Real or Integer) against [min, max].
+    #[inline]
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        if self.within_range(value) {
+            Ok(())
+        } else {
+            self.refuse_range(value)
+        }
+    }
+
+    /// Not below `min` and not above `max` (a NaN is neither).
+    #[inline]
+    fn within_range(&self, value: f64) -> bool {
+        let below = self.min.is_some_and(|m| value < m);
+        let above = self.max.is_some_and(|m| value > m);
+        !(below || above)
+    }
+
+    /// The refusal of [`Self::check_real`] (out of line: the check runs per value set).
+    #[cold]
+    #[inline(never)]
+    fn refuse_real(&self, value: f64) -> Result<(), String> {
         if !value.is_finite() {
             return Err(format!(
                 "{} = {} is not a finite number; valid range is {}",
@@ -381,22 +411,19 @@ impl Var {
                 self.range_text()
             ));
         }
-        self.check_range(value)
+        self.refuse_range(value)
     }
 
-    /// Checks a value (Real or Integer) against [min, max].
-    pub fn check_range(&self, value: f64) -> Result<(), String> {
-        let below = self.min.is_some_and(|m| value < m);
-        let above = self.max.is_some_and(|m| value > m);
-        if below || above {
-            return Err(format!(
-                "{} = {} is outside its valid range {}",
-                self.name,
-                value,
-                self.range_text()
-            ));
-        }
-        Ok(())
+    /// The refusal of a value outside the range.
+    #[cold]
+    #[inline(never)]
+    fn refuse_range(&self, value: f64) -> Result<(), String> {
+        Err(format!(
+            "{} = {} is outside its valid range {}",
+            self.name,
+            value,
+            self.range_text()
+        ))
     }
 
     /// "[min, max] unit" as text for messages.
