@@ -79,11 +79,26 @@ impl Instance {
     }
 
     /// The state-machine check every entry point starts with.
+    ///
+    /// Inlined into every call's prologue; the refusal, which formats its message, is kept
+    /// out of line.
+    #[inline]
     pub fn check_state(&self, f: Func, fname: &str) -> FmiResult {
         if self.core.logger.is_enabled(Category::All) {
             self.core.logger.log(fmi2OK, Category::All, fname);
         }
         let allowed = allowed_states(f, self.kind);
+        if allowed & self.state.bit() != 0 {
+            return Ok(());
+        }
+        self.state_refused(allowed, fname)
+    }
+
+    /// The refusal of [`Self::check_state`]: `allowed` (the states the function is allowed
+    /// in) does not hold the current state.
+    #[cold]
+    #[inline(never)]
+    fn state_refused(&self, allowed: u16, fname: &str) -> FmiResult {
         if allowed == 0 {
             let (this, other) = self.kind.names();
             return self.fail(
