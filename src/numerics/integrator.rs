@@ -169,8 +169,42 @@ fn sign(x: f64) -> i8 {
     }
 }
 
+/// `out[i] = expr` for every component i, the named slices read at i inside `expr` (written
+/// with the same operations in the same order as a plain loop). The loop runs in a function
+/// of its own, whose slice parameters tell the compiler that `out` overlaps none of the
+/// inputs: it can then vectorise the loop, which it cannot when the slices are borrowed from
+/// one struct inside a method. The arithmetic, and so every result, is the plain loop's.
+macro_rules! lanes {
+    ($out:expr; $($s:ident),+; $h:ident; $e:expr) => {{
+        // One parameter per slice is the point (each is known not to overlap `out`).
+        #[allow(clippy::too_many_arguments)]
+        #[inline(always)]
+        fn lanes(out: &mut [f64], $h: f64, $($s: &[f64]),+) {
+            let n = out.len();
+            $(let $s = &$s[..n];)+
+            for i in 0..n {
+                out[i] = {
+                    $(let $s = $s[i];)+
+                    $e
+                };
+            }
+        }
+        lanes($out, $h, $($s),+)
+    }};
+}
+
+/// Whether every value is finite: none has the all-ones exponent of ±∞ and NaN. Adding one
+/// to the lowest exponent bit carries into the sign bit exactly for that exponent, so one
+/// branch-free pass of and/add/or over the bit patterns decides it (the compiler vectorises
+/// it with the baseline SSE2), where `iter().all(is_finite)` branches at every value: the
+/// stages check their arguments seven times a step.
 fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    const EXPONENT_ONE: u64 = 0x0010_0000_0000_0000;
+    let carried = v.iter().fold(0u64, |acc, x| {
+        acc | ((x.to_bits() & EXPONENT) + EXPONENT_ONE)
+    });
+    carried >> 63 == 0
 }
 
 /// Adaptive Dormand–Prince 5(4) integrator (see the module documentation).
@@ -463,42 +497,30 @@ impl Dopri5 {
             *evals += 1;
             !last || all_finite(k)
         };
-        for i in 0..n {
-            yt[i] = y[i] + h * A21 * k1[i];
-        }
+        lanes!(yt; y, k1; h; y + h * A21 * k1);
         if !stage(t + C2 * h, yt, k2, false) {
             return None;
         }
-        for i in 0..n {
-            yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
-        }
+        lanes!(yt; y, k1, k2; h; y + h * (A31 * k1 + A32 * k2));
         if !stage(t + C3 * h, yt, k3, false) {
             return None;
         }
-        for i in 0..n {
-            yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-        }
+        lanes!(yt; y, k1, k2, k3; h; y + h * (A41 * k1 + A42 * k2 + A43 * k3));
         if !stage(t + C4 * h, yt, k4, false) {
             return None;
         }
-        for i in 0..n {
-            yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-        }
+        lanes!(yt; y, k1, k2, k3, k4; h; y + h * (A51 * k1 + A52 * k2 + A53 * k3 + A54 * k4));
         if !stage(t + C5 * h, yt, k5, false) {
             return None;
         }
-        for i in 0..n {
-            yt[i] =
-                y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-        }
+        lanes!(yt; y, k1, k2, k3, k4, k5; h;
+            y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5));
         if !stage(t + h, yt, k6, false) {
             return None;
         }
         let y1 = &mut self.y1[..n];
-        for i in 0..n {
-            y1[i] =
-                y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-        }
+        lanes!(y1; y, k1, k3, k4, k5, k6; h;
+            y + h * (A71 * k1 + A73 * k3 + A74 * k4 + A75 * k5 + A76 * k6));
         if !stage(t + h, y1, k7, true) {
             return None;
         }
@@ -871,6 +893,39 @@ impl Dopri5 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bit test agrees with `f64::is_finite` on every kind of value, wherever the
+    /// non-finite one sits (the vectorised pass takes the values two by two).
+    #[test]
+    fn all_finite_is_is_finite_for_every_kind_of_value() {
+        let kinds = [
+            0.0,
+            -0.0,
+            1.0,
+            -2.5e300,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001), // a signalling NaN
+            f64::from_bits(0x7fef_ffff_ffff_ffff), // the largest finite
+        ];
+        assert!(all_finite(&[]));
+        for len in 1..=9 {
+            for at in 0..len {
+                for &x in &kinds {
+                    let mut v = vec![1.5; len];
+                    v[at] = x;
+                    assert_eq!(all_finite(&v), x.is_finite(), "{x:e} at {at} of {len}");
+                }
+            }
+        }
+    }
 
     /// y' = −y, exact solution y0·e^(−t).
     struct Decay;
