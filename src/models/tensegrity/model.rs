@@ -902,11 +902,13 @@ impl Tensegrity {
     fn configure_solver(&mut self, ctx: &Context) {
         let rtol = ctx.tolerance.unwrap_or(DEFAULT_RTOL);
         let mut solver = Dopri5::new(N, rtol, 1e-12);
-        // Absolute tolerances: altitude 1 µm, velocity 10 nm/s, masses 1 pg, work 1 mJ.
-        // Near the holds the velocity is ≈ 0, so its atol sets the step there: 1e-9 m/s
-        // took 35 % more evaluations than 1e-8 for a 1 s vs 60 s communication-step
-        // difference of 2.2e-8 instead of 2.0e-7 of the velocity's range (test: < 1e-6).
-        solver.atol = vec![1e-6, 1e-8, 1e-12, 1e-12, 1e-12, 1e-3, 1e-12, 1e-12, 1e-3];
+        // Absolute tolerances: altitude 1 µm, velocity 50 nm/s, masses 1 pg, work 1 mJ.
+        // Near the holds and in the tendon legs the velocity is small, so its atol sets the
+        // step there. The 1 s vs 60 s communication-step difference of the velocity,
+        // relative to its range (test: < 1e-6), against the mission's right-hand sides
+        // (variant 2): 1e-9 m/s 2.2e-8 (35 % more evaluations than 1e-8), 1e-8 m/s 2.0e-7
+        // (45 141), 5e-8 m/s 5.9e-7 (39 361), 1e-7 m/s 8.8e-7 (38 248).
+        solver.atol = vec![1e-6, 5e-8, 1e-12, 1e-12, 1e-12, 1e-3, 1e-12, 1e-12, 1e-3];
         solver.error_dim = CONTROLLED;
         self.solver = solver;
     }
