@@ -149,6 +149,17 @@ pub struct Actuation {
 }
 
 impl Actuation {
+    /// Every field the same, bit for bit.
+    fn same_bits(&self, other: &Actuation) -> bool {
+        let reals = |a: &Actuation| {
+            let mut r = [0.0; SECTIONS + 3];
+            r[..SECTIONS].copy_from_slice(&a.sections);
+            r[SECTIONS..].copy_from_slice(&[a.rate, a.eps, a.superheat]);
+            r
+        };
+        same_bits(&reals(self), &reals(other)) && self.valves == other.valves
+    }
+
     fn section_totals(&self) -> [f64; SECTIONS] {
         self.sections.map(|s| self.eps + s)
     }
@@ -166,6 +177,11 @@ impl Actuation {
 fn separated(p: &TensegrityParams, a: &Actuation) -> [bool; 2] {
     let orifice = p.valve_model == ValveModel::Orifice;
     [orifice || !a.valves[0], orifice || !a.valves[1]]
+}
+
+/// `a` and `b` equal bit for bit.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// The ODE for one step: parameters, mode and the inputs held over the step.
@@ -418,15 +434,7 @@ impl OdeSystem for Rhs<'_> {
 
     fn events(&mut self, _t: f64, y: &[f64], g: &mut [f64]) {
         let f = match &self.memo_f {
-            Some(f)
-                if self
-                    .memo_y
-                    .iter()
-                    .zip(y)
-                    .all(|(a, b)| a.to_bits() == b.to_bits()) =>
-            {
-                *f
-            }
+            Some(f) if same_bits(&self.memo_y, y) => *f,
             _ => self.forces(y),
         };
         g.fill(1.0);
@@ -495,6 +503,10 @@ pub struct Tensegrity {
     /// The valves as last logged, and whether model 2 was warned about a non-blend.
     logged_valves: [bool; 2],
     blend_warned: bool,
+    /// The forces at the end of the last step (from its last stage), with the state and
+    /// the inputs they were computed for: [`Tensegrity::forces_with`] returns them while
+    /// both are the same bit for bit, instead of computing them again.
+    end_forces: Option<([f64; N], Actuation, Forces)>,
     inflation_shortfall: f64,
     /// See [`Rhs::transfer_stopped`]; cleared at the start of every step.
     transfer_stopped: bool,
@@ -536,6 +548,7 @@ impl Default for Tensegrity {
             tendon_limit_volume: 0.0,
             logged_valves: [true, true],
             blend_warned: false,
+            end_forces: None,
             inflation_shortfall: 0.0,
             transfer_stopped: false,
             nozzle: Nozzle::new(TensegrityParams::default().helium_kappa),
@@ -579,6 +592,11 @@ impl Tensegrity {
     }
 
     fn forces_with(&self, act: &Actuation) -> Forces {
+        if let Some((y, a, f)) = &self.end_forces {
+            if same_bits(y, &self.y) && a.same_bits(act) {
+                return *f;
+            }
+        }
         Forces::general(
             &self.p,
             &self.aero,
@@ -1011,6 +1029,7 @@ impl Model for Tensegrity {
             ..Tensegrity::default()
         };
         self.configure_solver(ctx);
+        self.end_forces = None; // computed under the parameters of an earlier run
         let m_chambers = if inflate {
             0.0
         } else {
@@ -1146,6 +1165,10 @@ impl Model for Tensegrity {
                     // The evaluation carried to the next step is valid only for the
                     // system it will integrate (the transfer back on).
                     self.stepped_inputs = (!self.transfer_stopped).then_some(act);
+                    self.end_forces = sys
+                        .memo_f
+                        .filter(|_| same_bits(&sys.memo_y, &self.y))
+                        .map(|f| (self.y, act, f));
                     break;
                 }
                 Ok(Outcome::Event { index }) => {
@@ -1327,6 +1350,7 @@ impl Model for Tensegrity {
         r.f64s_into(&mut y)?;
         self.mode = mode;
         self.y = y;
+        self.end_forces = None; // the parameters may be others now
         self.start_time = r.f64()?;
         self.inflation_time = r.f64()?;
         self.bottle_temperature = r.f64()?;
@@ -1470,5 +1494,29 @@ mod tests {
         sys.events(0.0, &y2, &mut g);
         assert_eq!(g.map(f64::to_bits), fresh(&y2).map(f64::to_bits));
         assert_ne!(fresh(&y1)[EV_TAUT], fresh(&y2)[EV_TAUT]);
+    }
+
+    /// The forces kept from the end of a step stand in only for that state and those
+    /// inputs: another shortening, another helium mass or a -0.0 for a 0.0 computes afresh.
+    #[test]
+    fn the_end_of_step_forces_are_used_only_for_their_state_and_inputs() {
+        let mut model = Tensegrity::default();
+        model.y[M_HE] = 2.4;
+        let act = model.act;
+        let fresh = model.forces_with(&act);
+        let mut marked = fresh;
+        marked.volume = -1.0; // no computation gives this
+        model.end_forces = Some((model.y, act, marked));
+        assert_eq!(model.forces_with(&act).volume, -1.0);
+        let mut shortened = act;
+        shortened.eps = 0.1;
+        assert!(model.forces_with(&shortened).volume > 0.0);
+        let mut signed = act;
+        signed.rate = -0.0;
+        assert!(model.forces_with(&signed).volume > 0.0);
+        model.y[M_HE] = 2.3;
+        assert!(model.forces().volume > 0.0);
+        model.y[M_HE] = 2.4;
+        assert_eq!(model.forces().volume, -1.0);
     }
 }
