@@ -250,6 +250,7 @@ impl<'a> Rhs<'a> {
 
     #[inline]
     fn forces(&self, y: &[f64]) -> Forces {
+        let y = &y[..N];
         let amb = self.p.ambient(y[H]);
         if self.separate == [false, false] {
             Forces::general(
@@ -353,6 +354,9 @@ impl<'a> Rhs<'a> {
 impl Rhs<'_> {
     /// The derivatives at `y` with the forces `f` there.
     fn derivatives(&self, y: &[f64], f: &Forces, dy: &mut [f64]) {
+        // Both of length N, checked once (the component writes below then compile without
+        // a bounds check each).
+        let (y, dy) = (&y[..N], &mut dy[..N]);
         let u = self.effective_rate(y, f);
         let q = self.inflation_flow(y, f);
         if self.mode == Mode::Free {
@@ -433,6 +437,7 @@ impl OdeSystem for Rhs<'_> {
     }
 
     fn events(&mut self, _t: f64, y: &[f64], g: &mut [f64]) {
+        let (y, g) = (&y[..N], &mut g[..N_EVENTS]);
         let f = match &self.memo_f {
             Some(f) if same_bits(&self.memo_y, y) => *f,
             _ => self.forces(y),
