@@ -194,29 +194,6 @@ fn computed_reals(info: &ModelInfo) -> std::ops::Range<usize> {
     }
 }
 
-/// Whether every value of `xs` is finite (neither infinite nor NaN), in one branch-free pass
-/// over the bit patterns that the compiler vectorizes: a value is not finite exactly when
-/// its 11 exponent bits are all ones, and adding one to the exponent field (masked out of
-/// the value) then carries into bit 63, which no finite value reaches.
-fn all_finite(xs: &[f64]) -> bool {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    const EXPONENT_ONE: u64 = 0x0010_0000_0000_0000;
-    let carry = |x: &f64| (x.to_bits() & EXPONENT) + EXPONENT_ONE;
-    // Eight lanes, so that the loop's own counting is shared by eight values.
-    let mut lanes = [0u64; 8];
-    let mut chunks = xs.chunks_exact(8);
-    for c in &mut chunks {
-        for (lane, x) in lanes.iter_mut().zip(c) {
-            *lane |= carry(x);
-        }
-    }
-    let rest = chunks
-        .remainder()
-        .iter()
-        .fold(0u64, |acc, x| acc | carry(x));
-    lanes.iter().fold(rest, |acc, lane| acc | lane) >> 63 == 0
-}
-
 /// How a step ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum StepEnd {
@@ -794,7 +771,7 @@ impl<L: InstanceLog> Core<L> {
         // finite: set only by checked setters or from finite start values), where the slots
         // of non-Real variables hold 0.0, so all finite means every Real is. It runs after
         // every step and every set between steps.
-        if all_finite(&self.values.reals[self.computed.clone()]) {
+        if crate::numerics::all_finite(&self.values.reals[self.computed.clone()]) {
             return Ok(());
         }
         for (i, v) in self.info.variables.iter().enumerate().take(n) {
@@ -1103,7 +1080,7 @@ impl<L: InstanceLog> Core<L> {
 
 #[cfg(test)]
 mod tests {
-    use super::{all_finite, computed_reals};
+    use super::computed_reals;
     use crate::model::variables::{Causality, Kind, Start, Values};
     use crate::model::{Context, NoLog};
 
@@ -1165,41 +1142,5 @@ mod tests {
                 assert_eq!(outside(&values), start, "{}", info.model_identifier);
             }
         }
-    }
-
-    #[test]
-    fn all_finite_agrees_with_is_finite() {
-        let specials = [
-            0.0,
-            -0.0,
-            1.0,
-            -1.5e300,
-            f64::MAX,
-            f64::MIN,
-            f64::MIN_POSITIVE,
-            f64::from_bits(1), // the smallest subnormal
-            -f64::from_bits(0x000f_ffff_ffff_ffff),
-            f64::from_bits(0x7fef_ffff_ffff_ffff),
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-            -f64::NAN,
-            f64::from_bits(0x7ff0_0000_0000_0001), // a signalling NaN
-            f64::from_bits(0xffff_ffff_ffff_ffff),
-        ];
-        for &x in &specials {
-            assert_eq!(
-                all_finite(&[x]),
-                x.is_finite(),
-                "{x:e} ({:#x})",
-                x.to_bits()
-            );
-            for &y in &specials {
-                let xs = [1.0, x, 2.0, y, 3.0];
-                let expected = xs.iter().all(|v| v.is_finite());
-                assert_eq!(all_finite(&xs), expected, "{x:e}, {y:e}");
-            }
-        }
-        assert!(all_finite(&[]));
     }
 }

@@ -16,6 +16,7 @@
 //! The step size proposed at the end of a call is the un-shortened one, so the internal step
 //! sequence depends only weakly on how the caller cuts the time axis into communication steps.
 
+use super::all_finite;
 use std::fmt;
 
 /// A system of ordinary differential equations dy/dt = f(t, y) with optional event
@@ -191,20 +192,6 @@ macro_rules! lanes {
         }
         lanes($out, $h, $($s),+)
     }};
-}
-
-/// Whether every value is finite: none has the all-ones exponent of ±∞ and NaN. Adding one
-/// to the lowest exponent bit carries into the sign bit exactly for that exponent, so one
-/// branch-free pass of and/add/or over the bit patterns decides it (the compiler vectorises
-/// it with the baseline SSE2), where `iter().all(is_finite)` branches at every value: the
-/// stages check their arguments seven times a step.
-fn all_finite(v: &[f64]) -> bool {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    const EXPONENT_ONE: u64 = 0x0010_0000_0000_0000;
-    let carried = v.iter().fold(0u64, |acc, x| {
-        acc | ((x.to_bits() & EXPONENT) + EXPONENT_ONE)
-    });
-    carried >> 63 == 0
 }
 
 /// Adaptive Dormand–Prince 5(4) integrator (see the module documentation).
@@ -893,39 +880,6 @@ impl Dopri5 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The bit test agrees with `f64::is_finite` on every kind of value, wherever the
-    /// non-finite one sits (the vectorised pass takes the values two by two).
-    #[test]
-    fn all_finite_is_is_finite_for_every_kind_of_value() {
-        let kinds = [
-            0.0,
-            -0.0,
-            1.0,
-            -2.5e300,
-            f64::MAX,
-            f64::MIN,
-            f64::MIN_POSITIVE,
-            5e-324,
-            -5e-324,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-            -f64::NAN,
-            f64::from_bits(0x7ff0_0000_0000_0001), // a signalling NaN
-            f64::from_bits(0x7fef_ffff_ffff_ffff), // the largest finite
-        ];
-        assert!(all_finite(&[]));
-        for len in 1..=9 {
-            for at in 0..len {
-                for &x in &kinds {
-                    let mut v = vec![1.5; len];
-                    v[at] = x;
-                    assert_eq!(all_finite(&v), x.is_finite(), "{x:e} at {at} of {len}");
-                }
-            }
-        }
-    }
 
     /// y' = −y, exact solution y0·e^(−t).
     struct Decay;
