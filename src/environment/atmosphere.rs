@@ -77,7 +77,7 @@ pub fn gradients(model: AtmosphereModel, h_m: f64) -> (f64, f64) {
         AtmosphereModel::Ussa1976 => {
             let r = EARTH_RADIUS / (EARTH_RADIUS + h_m);
             let (t, _, _) = ussa1976(h_m);
-            let geo = EARTH_RADIUS * h_m / (EARTH_RADIUS + h_m);
+            let geo = geopotential(h_m);
             let mut i = 0;
             while i + 1 < USSA_LAYERS.len() && geo > USSA_LAYERS[i + 1].0 {
                 i += 1;
@@ -85,6 +85,11 @@ pub fn gradients(model: AtmosphereModel, h_m: f64) -> (f64, f64) {
             (USSA_LAYERS[i].1 * r * r, -USSA_GMR / t * r * r)
         }
     }
+}
+
+/// Geopotential altitude (m) of the geometric altitude `h_m`: H = r0 Z/(r0 + Z) of USSA-1976.
+fn geopotential(h_m: f64) -> f64 {
+    EARTH_RADIUS * h_m / (EARTH_RADIUS + h_m)
 }
 
 /// Gravity at geometric altitude `h_m`: inverse-square fall from `G0`.
@@ -136,7 +141,7 @@ const USSA_GMR: f64 = G0 / R_AIR;
 
 /// U.S. Standard Atmosphere 1976 below 86 km: returns (T in K, p in Pa, ρ in kg/m³).
 pub fn ussa1976(h_m: f64) -> (f64, f64, f64) {
-    let geo = EARTH_RADIUS * h_m / (EARTH_RADIUS + h_m);
+    let geo = geopotential(h_m);
     let mut t_base = 288.15;
     let mut p_base = 101_325.0;
     let mut i = 0;

@@ -24,6 +24,12 @@ pub fn static_lift_in(p: &TensegrityParams, amb: Ambient, m_he: f64, m_tank: f64
     f.buoyancy - f.weight
 }
 
+/// The envelope volume whose buoyancy ρ_a g V carries the weight of `total_mass` and `lift`
+/// on top of it.
+fn volume_for_lift(amb: Ambient, total_mass: f64, lift: f64) -> f64 {
+    (total_mass * amb.gravity + lift) / (amb.density * amb.gravity)
+}
+
 /// Helium in the chambers (out of `m_total` on board, the rest in the tank) whose static
 /// lift at `h` with shortening `eps` is `lift`; clamped to [0, m_total]. The total mass is
 /// fixed, so the lift wants the buoyancy ρ_a g V = m_t g + lift, one volume V; the helium
@@ -44,7 +50,7 @@ pub fn helium_for_lift_in(
     lift: f64,
 ) -> f64 {
     let m_t = p.structural_mass + p.payload_mass + m_total;
-    let volume = (m_t * amb.gravity + lift) / (amb.density * amb.gravity);
+    let volume = volume_for_lift(amb, m_t, lift);
     let v_ref = reference_volume(p.design_volume, p.tendon_volume_slope, eps);
     let m = envelope_helium(
         volume,
@@ -131,8 +137,8 @@ pub fn shortening_for_lift_in(
     if g1 >= 0.0 {
         return eps_max;
     }
-    let weight = (p.structural_mass + p.payload_mass + m_he + m_tank) * amb.gravity;
-    let volume = (weight + lift) / (amb.density * amb.gravity);
+    let m_t = p.structural_mass + p.payload_mass + m_he + m_tank;
+    let volume = volume_for_lift(amb, m_t, lift);
     let v_ref = taut_reference_volume(
         m_he.max(0.0),
         p.helium_gas_constant,

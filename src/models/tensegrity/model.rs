@@ -150,26 +150,17 @@ pub struct Actuation {
 
 impl Actuation {
     /// Every field the same, bit for bit.
-    fn same_bits(&self, other: &Actuation) -> bool {
-        let reals = |a: &Actuation| {
-            let mut r = [0.0; SECTIONS + 3];
-            r[..SECTIONS].copy_from_slice(&a.sections);
-            r[SECTIONS..].copy_from_slice(&[a.rate, a.eps, a.superheat]);
-            r
-        };
-        same_bits(&reals(self), &reals(other)) && self.valves == other.valves
+    fn same_bits(&self, o: &Actuation) -> bool {
+        self.same_shortening(o)
+            && same_bits(&[self.rate, self.superheat], &[o.rate, o.superheat])
+            && self.valves == o.valves
     }
 
     fn section_totals(&self) -> [f64; SECTIONS] {
         self.sections.map(|s| self.eps + s)
     }
     fn same_shortening(&self, o: &Actuation) -> bool {
-        self.eps.to_bits() == o.eps.to_bits()
-            && self
-                .sections
-                .iter()
-                .zip(&o.sections)
-                .all(|(a, b)| a.to_bits() == b.to_bits())
+        same_bits(&[self.eps], &[o.eps]) && same_bits(&self.sections, &o.sections)
     }
 }
 
